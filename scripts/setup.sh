@@ -1,0 +1,155 @@
+#!/usr/bin/env bash
+# Set up a Debian 12 machine for this project and build it:
+#   - installs Debian's openfoam (v1912), a C++ tool chain, Python with numpy,
+#     matplotlib and pytest, where missing;
+#   - takes headers and wmake from Debian's own source package of the same
+#     version (OpenFOAM itself is never built);
+#   - builds wmake's tools, the library libcohesiveHardSphere.so and the
+#     project's applications into platforms/ inside the repository.
+# Running it again skips what is done; wmake rebuilds only what changed.
+# Usage: scripts/setup.sh            (as root, or with sudo available)
+set -euo pipefail
+
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+ofVersion=1912.200626-1          # Debian source version matching the binaries
+# wmake links every header below Make/ into lnInclude but skips folders named
+# noLink: OpenFOAM's own sources stay out of it that way.
+ofSrcDir=$top/.openfoam/noLink/OpenFOAM-v1912
+
+say() { printf '== setup: %s\n' "$*"; }
+die() { printf '== setup: ERROR: %s\n' "$*" >&2; exit 1; }
+
+sudo=
+if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || die "run as root (or install sudo): apt-get is needed"
+    sudo=sudo
+fi
+export DEBIAN_FRONTEND=noninteractive
+
+# ---- the machine must be Debian 12 -----------------------------------------
+. /etc/os-release 2>/dev/null || die "no /etc/os-release: this is not Debian 12"
+[ "${ID:-}" = debian ] && [ "${VERSION_ID:-}" = 12 ] \
+    || die "this is ${PRETTY_NAME:-an unknown system}; Debian 12 (bookworm) is required"
+
+aptUpdated=
+aptUpdate() {
+    [ -n "$aptUpdated" ] && return 0
+    say "apt-get update"
+    $sudo apt-get update -qq || die "apt-get update failed: are Debian's package servers reachable?"
+    aptUpdated=1
+}
+aptInstall() {
+    local missing=() p
+    for p in "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' \
+            || missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    aptUpdate
+    say "installing ${missing[*]}"
+    $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null \
+        || die "apt-get install ${missing[*]} failed"
+}
+
+# ---- OpenFOAM v1912 binaries from Debian -----------------------------------
+installed=$(dpkg-query -W -f='${Version}' openfoam 2>/dev/null || true)
+if [ -z "$installed" ] || ! dpkg-query -W -f='${Status}' openfoam | grep -q 'ok installed'; then
+    aptUpdate
+    candidate=$(apt-cache policy openfoam | awk '/Candidate:/ {print $2}')
+    case "$candidate" in
+        1912.*) ;;
+        *) die "apt offers openfoam '${candidate:-none}', not 1912.*: this project needs Debian 12's OpenFOAM v1912" ;;
+    esac
+    aptInstall openfoam
+    installed=$(dpkg-query -W -f='${Version}' openfoam)
+fi
+case "$installed" in
+    1912.*) ;;
+    *) die "openfoam $installed is installed, but this project needs 1912.*" ;;
+esac
+aptInstall g++ make bzip2 ca-certificates
+
+# ---- Python ------------------------------------------------------------------
+if ! python3 -c 'import numpy, matplotlib, pytest' 2>/dev/null; then
+    if [ "$(command -v python3)" = /usr/bin/python3 ]; then
+        aptInstall python3-numpy python3-matplotlib python3-pytest
+    else
+        say "pip install numpy matplotlib pytest (for $(command -v python3))"
+        python3 -m pip install -q numpy matplotlib pytest \
+            || die "pip install numpy matplotlib pytest failed"
+    fi
+    python3 -c 'import numpy, matplotlib, pytest' \
+        || die "python3 still cannot import numpy, matplotlib and pytest"
+fi
+
+# ---- headers and wmake from Debian's source package ----------------------
+stamp=$ofSrcDir/.extracted
+if [ ! -f "$stamp" ]; then
+    dl=$top/.openfoam/noLink/download
+    mkdir -p "$dl/lists/partial" "$dl/sources"
+    # Private apt folders: the system's sources and lists stay untouched.
+    cat > "$dl/sources/debian-src.sources" <<SRC
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SRC
+    aptOpts=(-o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$dl/sources"
+             -o "Dir::State::Lists=$dl/lists" -o APT::Sandbox::User=root)
+    orig=$dl/openfoam_${ofVersion%-*}.orig.tar.bz2
+    if [ ! -f "$orig" ]; then
+        say "fetching Debian's source package openfoam=$ofVersion"
+        apt-get "${aptOpts[@]}" update -qq \
+            || die "cannot read Debian's source index (deb-src bookworm main): no source package reachable"
+        (cd "$dl" && apt-get "${aptOpts[@]}" source --download-only -qq "openfoam=$ofVersion") \
+            || die "cannot download the source package openfoam=$ofVersion"
+    fi
+    say "extracting wmake and the needed parts of src/"
+    rm -rf "$ofSrcDir"; mkdir -p "$ofSrcDir"
+    parts=(wmake bin/tools src/OpenFOAM src/OSspecific src/finiteVolume src/meshTools
+           src/lagrangian src/regionModels src/fileFormats src/surfMesh src/dynamicMesh
+           src/transportModels src/TurbulenceModels src/thermophysicalModels/basic
+           src/thermophysicalModels/specie)
+    # The archive's top folder is openfoam-OpenFOAM-v1912.<date>/
+    tar -xjf "$orig" -C "$ofSrcDir" --strip-components=1 \
+        --wildcards --no-wildcards-match-slash \
+        $(printf '*/%s ' "${parts[@]}") \
+        || die "cannot extract $orig"
+    ln -sfn /usr/share/openfoam/etc "$ofSrcDir/etc"
+    touch "$stamp"
+fi
+
+# ---- environment, wmake tools, lnInclude, the build -------------------------
+# shellcheck source=env.sh
+. "$top/scripts/env.sh"
+
+if [ ! -x "$WM_PROJECT_DIR/platforms/tools/$WM_ARCH$WM_COMPILER/wmkdepend" ]; then
+    say "building wmake's tools"
+    (cd "$WM_DIR/src" && ./Allmake >/dev/null 2>&1) || die "building wmake's tools failed"
+fi
+
+lnStamp=$ofSrcDir/.lnInclude
+if [ ! -f "$lnStamp" ]; then
+    say "linking OpenFOAM's headers (lnInclude)"
+    for d in OpenFOAM OSspecific/POSIX finiteVolume meshTools fileFormats surfMesh \
+             dynamicMesh lagrangian/basic lagrangian/intermediate \
+             lagrangian/distributionModels regionModels/regionModel \
+             regionModels/surfaceFilmModels transportModels/incompressible \
+             thermophysicalModels/basic thermophysicalModels/specie
+    do
+        wmakeLnInclude -s "$FOAM_SRC/$d" >/dev/null 2>&1 || die "wmakeLnInclude $d failed"
+    done
+    touch "$lnStamp"
+fi
+
+mkdir -p "$FOAM_USER_LIBBIN" "$FOAM_USER_APPBIN"
+say "building the library (wmake libso)"
+(cd "$top" && wmake -s libso) || die "building libcohesiveHardSphere.so failed"
+shopt -s nullglob
+for app in "$top"/src/applications/*/Make; do
+    app=${app%/Make}
+    say "building ${app##*/}"
+    (cd "$app" && wmake -s) || die "building ${app##*/} failed"
+done
+say "done: source scripts/env.sh for a shell with OpenFOAM and this project"

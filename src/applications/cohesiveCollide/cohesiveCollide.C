@@ -1,0 +1,228 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Application
+    cohesiveCollide
+
+Group
+    grpLagrangianUtilities
+
+Description
+    Single-collision calculator of the cohesive hard-sphere law: collides
+    each listed pair of spheres once and writes the outcome as one JSON
+    object per pair, one per line, to standard output.
+
+    Input, an OpenFOAM dictionary file:
+    \verbatim
+    cohesiveHardSphereCoeffs { e 0.9; f 0.15; ... }   // as in a cloud
+    pairs
+    (
+        {
+            d1 15e-6; d2 10e-6;                 // diameters [m]
+            rho1 2200; rho2 2200;               // densities [kg/m3]
+            x1 (0 0 0); x2 (8.84e-6 8.84e-6 0); // centres at contact [m]
+            U1 (0.07 0 0); U2 (-0.035 0 0);     // velocities [m/s]
+            omega1 (0 0 0); omega2 (0 0 0);     // angular velocities [rad/s]
+        }
+    );
+    \endverbatim
+
+    Output keys: outcome (bounce | agglomerate), regime (slide | stick, of
+    the first exchange), Jna, Jnc, Jt, tc (summed over the exchanges of the
+    collision, repeats included), repeats; after a bounce U1, U2, omega1,
+    omega2; for an agglomerate d, x, U, omega. SI units, 17 significant
+    digits.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "IFstream.H"
+#include "cohesiveHardSphereLaw.H"
+#include "mathematicalConstants.H"
+
+#include <iostream>
+#include <sstream>
+#include <iomanip>
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+std::string number(const scalar x)
+{
+    std::ostringstream os;
+    os << std::setprecision(17) << x;
+    return os.str();
+}
+
+
+std::string array(const vector& v)
+{
+    return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+}
+
+
+std::string quoted(const std::string& s)
+{
+    return "\"" + s + "\"";
+}
+
+
+//- A positive entry of one pair
+scalar positive(const dictionary& pairDict, const word& key, const label pairi)
+{
+    const scalar value = pairDict.get<scalar>(key, keyType::LITERAL);
+    if (!(value > 0))
+    {
+        FatalIOErrorInFunction(pairDict)
+            << "pairs[" << pairi << "]: " << key << " = " << value
+            << " must be > 0" << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+//- One sphere of one pair, from the keys ending in suffix ("1" or "2")
+cohesiveHardSphereLaw::sphere readSphere
+(
+    const dictionary& pairDict,
+    const word& suffix,
+    const label pairi
+)
+{
+    const scalar d = positive(pairDict, "d" + suffix, pairi);
+    const scalar rho = positive(pairDict, "rho" + suffix, pairi);
+
+    cohesiveHardSphereLaw::sphere p;
+    p.r = d/2;
+    p.m = rho*constant::mathematical::pi*pow3(d)/6;
+    p.x = pairDict.get<vector>("x" + suffix, keyType::LITERAL);
+    p.U = pairDict.get<vector>("U" + suffix, keyType::LITERAL);
+    p.omega = pairDict.get<vector>("omega" + suffix, keyType::LITERAL);
+    return p;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Collide pairs of spheres once by the cohesive hard-sphere law of"
+        " Kosinski & Hoffmann (2010) and write one JSON object per pair to"
+        " standard output.\n"
+        "The dictionary file holds a cohesiveHardSphereCoeffs sub-dictionary,"
+        " exactly as in constant/kinematicCloudProperties, and a list 'pairs'"
+        " of entries { d1; d2; rho1; rho2; x1; x2; U1; U2; omega1; omega2; }"
+        " in SI units, x1 and x2 at contact (|x2 - x1| = (d1 + d2)/2 within"
+        " 1e-6 relative) and approaching (n.(U1 - U2) > 0 with n from 1 to 2).\n"
+        "Output keys: outcome (bounce|agglomerate), regime (slide|stick, of"
+        " the first exchange), Jna, Jnc, Jt [N s] and tc [s] (summed over the"
+        " exchanges of the collision), repeats (immediate re-collisions of"
+        " the paper reading of Eq. 21); after a bounce U1, U2, omega1, omega2;"
+        " for an agglomerate d, x, U, omega."
+    );
+    argList::addArgument("dictFile", "The dictionary file of coefficients and pairs");
+    argList::noBanner();
+    argList::noParallel();
+    argList::noJobInfo();
+    argList::noFunctionObjects();
+    argList::noLibs();
+    argList::noCheckProcessorDirectories();
+
+    argList args(argc, argv);
+
+    const fileName dictFile(args[1]);
+    IFstream is(dictFile);
+    if (!is.good())
+    {
+        FatalErrorInFunction
+            << "Cannot read the dictionary file " << dictFile << nl
+            << exit(FatalError);
+    }
+    const dictionary dict(is);
+
+    const cohesiveHardSphereLaw law
+    (
+        dict.subDict("cohesiveHardSphereCoeffs")
+    );
+
+    const List<dictionary> pairs(dict.lookup("pairs"));
+
+    forAll(pairs, pairi)
+    {
+        dictionary pairDict(pairs[pairi]);
+        pairDict.name() = dict.name() + "/pairs/" + Foam::name(pairi);
+
+        const cohesiveHardSphereLaw::sphere p1(readSphere(pairDict, "1", pairi));
+        const cohesiveHardSphereLaw::sphere p2(readSphere(pairDict, "2", pairi));
+
+        const scalar distance = mag(p2.x - p1.x);
+        const scalar contact = p1.r + p2.r;
+        if (!(mag(distance - contact) <= 1e-6*contact))
+        {
+            FatalIOErrorInFunction(pairDict)
+                << "pairs[" << pairi << "]: the spheres are not in contact: "
+                << "|x2 - x1| = " << distance << " but (d1 + d2)/2 = "
+                << contact << " (tolerance 1e-6 relative)" << nl
+                << exit(FatalIOError);
+        }
+
+        const scalar nG0 =
+            cohesiveHardSphereLaw::normal(p1, p2) & (p1.U - p2.U);
+        if (!(nG0 > 0))
+        {
+            FatalIOErrorInFunction(pairDict)
+                << "pairs[" << pairi << "]: the spheres are not approaching:"
+                << " n.(U1 - U2) = " << nG0 << " m/s must be > 0" << nl
+                << exit(FatalIOError);
+        }
+
+        const cohesiveHardSphereLaw::outcome result(law.collide(p1, p2));
+
+        std::cout
+            << "{\"outcome\": "
+            << quoted(result.agglomerated ? "agglomerate" : "bounce")
+            << ", \"regime\": " << quoted(result.sliding ? "slide" : "stick")
+            << ", \"Jna\": " << number(result.Jna)
+            << ", \"Jnc\": " << number(result.Jnc)
+            << ", \"Jt\": " << number(result.Jt)
+            << ", \"tc\": " << number(result.tc)
+            << ", \"repeats\": " << result.repeats;
+
+        if (result.agglomerated)
+        {
+            const cohesiveHardSphereLaw::sphere& agg = result.agglomerate;
+            std::cout
+                << ", \"d\": " << number(2*agg.r)
+                << ", \"x\": " << array(agg.x)
+                << ", \"U\": " << array(agg.U)
+                << ", \"omega\": " << array(agg.omega);
+        }
+        else
+        {
+            std::cout
+                << ", \"U1\": " << array(result.p1.U)
+                << ", \"U2\": " << array(result.p2.U)
+                << ", \"omega1\": " << array(result.p1.omega)
+                << ", \"omega2\": " << array(result.p2.omega);
+        }
+        std::cout << "}" << std::endl;
+    }
+
+    return 0;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,42 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "cohesionModel.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(cohesionModel, 0);
+    defineRunTimeSelectionTable(cohesionModel, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::dictionary& Foam::cohesionModel::lawCoeffs
+(
+    const dictionary& coeffs,
+    const word& lawName
+)
+{
+    const word dictName(lawName + "Coeffs");
+    const dictionary* dictPtr = coeffs.findDict(dictName, keyType::LITERAL);
+
+    if (!dictPtr)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "cohesion " << lawName << " needs the sub-dictionary "
+            << dictName << " in " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    return *dictPtr;
+}
+
+
+// ************************************************************************* //

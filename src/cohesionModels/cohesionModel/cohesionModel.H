@@ -1,0 +1,128 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::cohesionModel
+
+Description
+    Run-time selectable law for the cohesive impulse Jn,c of the cohesive
+    hard-sphere collision model (Kosinski & Hoffmann 2010, Eq. 5): the
+    time-integrated attraction between two spheres during one collision.
+    A law knows nothing of clouds: it sees the pair's effective mass and
+    radius and its normal approach speed only.
+
+    Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs; each
+    law reads its coefficients from a sub-dictionary <law>Coeffs:
+    \verbatim
+    cohesion        hamakerContact;     // none | hamakerContact | constantImpulse
+    hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
+    \endverbatim
+
+SourceFiles
+    cohesionModel.C
+    cohesionModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesionModel_H
+#define cohesionModel_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class cohesionModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class cohesionModel
+{
+public:
+
+    //- The cohesive impulse of one collision
+    struct impulse
+    {
+        //- Cohesive (attractive) normal impulse Jn,c >= 0 [N s]
+        scalar Jnc;
+
+        //- Duration over which the attraction acts [s]; 0 if the law has none
+        scalar tc;
+    };
+
+
+    //- Runtime type information
+    TypeName("cohesionModel");
+
+    //- Declare runtime constructor selection table
+    declareRunTimeSelectionTable
+    (
+        autoPtr,
+        cohesionModel,
+        dictionary,
+        (const dictionary& coeffs),
+        (coeffs)
+    );
+
+
+    // Constructors
+
+        //- Construct null
+        cohesionModel() = default;
+
+        //- No copy construct
+        cohesionModel(const cohesionModel&) = delete;
+
+        //- No copy assignment
+        void operator=(const cohesionModel&) = delete;
+
+
+    // Selectors
+
+        //- Select the law named by the keyword 'cohesion' in coeffs (the
+        //  cohesiveHardSphereCoeffs dictionary)
+        static autoPtr<cohesionModel> New(const dictionary& coeffs);
+
+
+    //- Destructor
+    virtual ~cohesionModel() = default;
+
+
+    // Member Functions
+
+        //- The sub-dictionary <law>Coeffs of coeffs
+        static const dictionary& lawCoeffs
+        (
+            const dictionary& coeffs,
+            const word& lawName
+        );
+
+        //- Cohesive impulse for a pair of effective mass mEff [kg] and
+        //  effective radius rEff [m] whose normal approach speed is
+        //  nG0 = n.(v1 - v2) > 0 [m/s]
+        virtual impulse Jnc
+        (
+            const scalar mEff,
+            const scalar rEff,
+            const scalar nG0
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,36 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "cohesionModel.H"
+
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
+(
+    const dictionary& coeffs
+)
+{
+    const word lawName(coeffs.get<word>("cohesion", keyType::LITERAL));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawName);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Bad value of keyword 'cohesion' in dictionary "
+            << coeffs.name() << ": cohesion = " << lawName
+            << " is not one of "
+            << dictionaryConstructorTablePtr_->sortedToc() << nl
+            << exit(FatalIOError);
+    }
+
+    return autoPtr<cohesionModel>(cstrIter()(coeffs));
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "constantImpulse.H"
+#include "coeffReaders.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cohesionModels
+{
+    defineTypeNameAndDebug(constantImpulse, 0);
+    addToRunTimeSelectionTable(cohesionModel, constantImpulse, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cohesionModels::constantImpulse::constantImpulse
+(
+    const dictionary& coeffs
+)
+:
+    Jnc_
+    (
+        coeffReaders::getScalar
+        (
+            lawCoeffs(coeffs, typeName),
+            "Jnc",
+            coeffReaders::atLeast(0)
+        )
+    )
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::cohesionModel::impulse Foam::cohesionModels::constantImpulse::Jnc
+(
+    const scalar,
+    const scalar,
+    const scalar
+) const
+{
+    return impulse{Jnc_, 0};
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "hamakerContact.H"
+#include "coeffReaders.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cohesionModels
+{
+    defineTypeNameAndDebug(hamakerContact, 0);
+    addToRunTimeSelectionTable(cohesionModel, hamakerContact, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cohesionModels::hamakerContact::hamakerContact(const dictionary& coeffs)
+:
+    A_(0),
+    E_(0),
+    nu_(0),
+    Dc_(0),
+    Ct_(0)
+{
+    // Read in the body: all five come from one sub-dictionary
+    using namespace coeffReaders;
+    const dictionary& dict = lawCoeffs(coeffs, typeName);
+
+    A_ = getScalar(dict, "A", atLeast(0));
+    E_ = getScalar(dict, "E", above(0));
+    nu_ = getScalar(dict, "nu", open(-1, 0.5));
+
+    // The paper fixes these two: 0.2 nm (Israelachvili) and 1.43
+    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
+    Ct_ = getScalarOrDefault(dict, "Ct", 1.43, above(0));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cohesionModels::hamakerContact::EEff() const
+{
+    return E_/(2*(1 - sqr(nu_)));
+}
+
+
+Foam::cohesionModel::impulse Foam::cohesionModels::hamakerContact::Jnc
+(
+    const scalar mEff,
+    const scalar rEff,
+    const scalar nG0
+) const
+{
+    const scalar tc =
+        Ct_*pow(sqr(mEff)/(sqr(EEff())*rEff*nG0), 0.2);
+
+    const scalar F = A_*rEff/(6*sqr(Dc_));
+
+    return impulse{tc*F, tc};
+}
+
+
+// ************************************************************************* //

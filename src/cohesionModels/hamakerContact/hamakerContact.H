@@ -1,0 +1,119 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::cohesionModels::hamakerContact
+
+Description
+    The cohesive impulse of Kosinski & Hoffmann (2010), Eqs. 29-31: the
+    Hamaker attraction of two spheres at the contact separation Dc,
+        F = A rEff/(6 Dc^2),  with rEff = r* = r1 r2/(r1 + r2),
+    acting for the Hertz contact duration
+        tc = Ct (m*^2/(E*^2 rEff n.G0))^(1/5),
+    so that Jn,c = tc F, which scales as (n.G0)^(-1/5).
+
+    Ct = 1.43 is the paper's value. Johnson's Hertz duration of the whole
+    impact (compression and recovery) has 2.87, twice as much: Ct is kept a
+    coefficient so that either reading can be run. Both particles are of
+    one material, so E* = E/(2 (1 - nu^2)).
+
+    \verbatim
+    cohesion        hamakerContact;
+    hamakerContactCoeffs
+    {
+        A       1e-19;      // Hamaker constant [J], >= 0
+        E       7e10;       // Young's modulus of the particles [Pa], > 0
+        nu      0.16;       // Poisson ratio [-], in (-1, 0.5)
+        Dc      2e-10;      // surface separation at contact [m], > 0 (default)
+        Ct      1.43;       // contact-time coefficient [-], > 0 (default)
+    }
+    \endverbatim
+
+SourceFiles
+    hamakerContact.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef hamakerContact_H
+#define hamakerContact_H
+
+#include "cohesionModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cohesionModels
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class hamakerContact Declaration
+\*---------------------------------------------------------------------------*/
+
+class hamakerContact
+:
+    public cohesionModel
+{
+    // Private data
+
+        //- Hamaker constant [J]
+        scalar A_;
+
+        //- Young's modulus [Pa]
+        scalar E_;
+
+        //- Poisson ratio [-]
+        scalar nu_;
+
+        //- Surface separation at contact [m]
+        scalar Dc_;
+
+        //- Contact-time coefficient [-]
+        scalar Ct_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("hamakerContact");
+
+
+    // Constructors
+
+        //- Construct from the cohesiveHardSphereCoeffs dictionary
+        explicit hamakerContact(const dictionary& coeffs);
+
+
+    //- Destructor
+    virtual ~hamakerContact() = default;
+
+
+    // Member Functions
+
+        //- Effective Young's modulus of two spheres of this material [Pa]
+        scalar EEff() const;
+
+        //- Jn,c = tc F (Eq. 31), with tc of Eq. 29
+        virtual impulse Jnc
+        (
+            const scalar mEff,
+            const scalar rEff,
+            const scalar nG0
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace cohesionModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,159 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "coeffReaders.H"
+#include "Switch.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * * Functions  * * * * * * * * * * * * * * * //
+
+bool Foam::coeffReaders::range::contains(const scalar x) const
+{
+    // NaN fails every comparison, so it is never inside
+    const bool aboveLower = lowerIncluded ? x >= lower : x > lower;
+    const bool belowUpper = upperIncluded ? x <= upper : x < upper;
+    return aboveLower && belowUpper;
+}
+
+
+Foam::string Foam::coeffReaders::range::str() const
+{
+    OStringStream os;
+    os  << (lowerIncluded ? "[" : "(") << lower << ", ";
+    if (upper >= GREAT)
+    {
+        os  << "inf)";
+    }
+    else
+    {
+        os  << upper << (upperIncluded ? "]" : ")");
+    }
+    return os.str();
+}
+
+
+Foam::coeffReaders::range
+Foam::coeffReaders::closed(const scalar lo, const scalar hi)
+{
+    return range{lo, true, hi, true};
+}
+
+
+Foam::coeffReaders::range Foam::coeffReaders::atLeast(const scalar lo)
+{
+    return range{lo, true, VGREAT, false};
+}
+
+
+Foam::coeffReaders::range Foam::coeffReaders::above(const scalar lo)
+{
+    return range{lo, false, VGREAT, false};
+}
+
+
+Foam::coeffReaders::range
+Foam::coeffReaders::open(const scalar lo, const scalar hi)
+{
+    return range{lo, false, hi, false};
+}
+
+
+namespace Foam
+{
+namespace coeffReaders
+{
+
+static void checkInRange
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const range& r
+)
+{
+    if (!r.contains(value))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Bad value of keyword '" << key << "' in dictionary "
+            << dict.name() << ": " << key << " = " << value
+            << " is outside the allowed range " << r.str().c_str() << nl
+            << exit(FatalIOError);
+    }
+}
+
+} // End namespace coeffReaders
+} // End namespace Foam
+
+
+Foam::scalar Foam::coeffReaders::getScalar
+(
+    const dictionary& dict,
+    const word& key,
+    const range& r
+)
+{
+    const scalar value = dict.get<scalar>(key, keyType::LITERAL);
+    checkInRange(dict, key, value, r);
+    return value;
+}
+
+
+Foam::scalar Foam::coeffReaders::getScalarOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const range& r
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(key, deflt, keyType::LITERAL);
+    checkInRange(dict, key, value, r);
+    return value;
+}
+
+
+bool Foam::coeffReaders::getSwitch(const dictionary& dict, const word& key)
+{
+    const word str(dict.get<word>(key, keyType::LITERAL));
+    const Switch sw(str, true);
+
+    if (!sw.valid())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Bad value of keyword '" << key << "' in dictionary "
+            << dict.name() << ": " << key << " = " << str
+            << " is not one of on/off, yes/no, true/false" << nl
+            << exit(FatalIOError);
+    }
+    return bool(sw);
+}
+
+
+Foam::label Foam::coeffReaders::getChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& choices
+)
+{
+    const word str(dict.get<word>(key, keyType::LITERAL));
+    const label index = choices.find(str);
+
+    if (index < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Bad value of keyword '" << key << "' in dictionary "
+            << dict.name() << ": " << key << " = " << str
+            << " is not one of " << choices << nl
+            << exit(FatalIOError);
+    }
+    return index;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Namespace
+    Foam::coeffReaders
+
+Description
+    Reading of model coefficients that checks every value against its
+    allowed range and stops with a FatalIOError naming the keyword, the
+    value found and the range. Nothing is clamped.
+
+SourceFiles
+    coeffReaders.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef coeffReaders_H
+#define coeffReaders_H
+
+#include "dictionary.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace coeffReaders
+{
+
+//- An interval of allowed values; open or closed at either end
+struct range
+{
+    scalar lower;
+    bool lowerIncluded;
+    scalar upper;
+    bool upperIncluded;
+
+    bool contains(const scalar x) const;
+
+    //- As a mathematician writes it: [0, 1], (0, inf), (-1, 0.5)
+    string str() const;
+};
+
+//- [lo, hi]
+range closed(const scalar lo, const scalar hi);
+
+//- [lo, inf)
+range atLeast(const scalar lo);
+
+//- (lo, inf)
+range above(const scalar lo);
+
+//- (lo, hi)
+range open(const scalar lo, const scalar hi);
+
+//- Required scalar keyword within the range
+scalar getScalar(const dictionary& dict, const word& key, const range& r);
+
+//- Optional scalar keyword (default where the paper fixes the value)
+scalar getScalarOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const range& r
+);
+
+//- Required on/off keyword (on/off, yes/no, true/false)
+bool getSwitch(const dictionary& dict, const word& key);
+
+//- Required keyword whose word is one of the choices; returns its index
+label getChoice
+(
+    const dictionary& dict,
+    const word& key,
+    const wordList& choices
+);
+
+} // End namespace coeffReaders
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

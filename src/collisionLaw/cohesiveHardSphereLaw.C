@@ -1,0 +1,284 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "cohesiveHardSphereLaw.H"
+#include "coeffReaders.H"
+#include "tensor.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::wordList Foam::cohesiveHardSphereLaw::tangentialCriterionNames
+({
+    "paper",
+    "none"
+});
+
+
+const Foam::wordList Foam::cohesiveHardSphereLaw::agglomerateInertiaNames
+({
+    "paper",
+    "tensor"
+});
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
+:
+    e_(coeffReaders::getScalar(coeffs, "e", coeffReaders::closed(0, 1))),
+    f_(coeffReaders::getScalar(coeffs, "f", coeffReaders::atLeast(0))),
+    tangentialCriterion_
+    (
+        tangentialCriterionType
+        (
+            coeffReaders::getChoice
+            (
+                coeffs,
+                "tangentialCriterion",
+                tangentialCriterionNames
+            )
+        )
+    ),
+    agglomerateInertia_
+    (
+        agglomerateInertiaType
+        (
+            coeffReaders::getChoice
+            (
+                coeffs,
+                "agglomerateInertia",
+                agglomerateInertiaNames
+            )
+        )
+    ),
+    agglomeration_(coeffReaders::getSwitch(coeffs, "agglomeration")),
+    cohesion_(cohesionModel::New(coeffs))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cohesiveHardSphereLaw::mEff
+(
+    const sphere& p1,
+    const sphere& p2
+)
+{
+    return p1.m*p2.m/(p1.m + p2.m);
+}
+
+
+Foam::scalar Foam::cohesiveHardSphereLaw::rEff
+(
+    const sphere& p1,
+    const sphere& p2
+)
+{
+    return p1.r*p2.r/(p1.r + p2.r);
+}
+
+
+Foam::vector Foam::cohesiveHardSphereLaw::normal
+(
+    const sphere& p1,
+    const sphere& p2
+)
+{
+    const vector d(p2.x - p1.x);
+    return d/mag(d);
+}
+
+
+Foam::vector Foam::cohesiveHardSphereLaw::Gct
+(
+    const sphere& p1,
+    const sphere& p2,
+    const vector& n
+)
+{
+    const vector G(p1.U - p2.U);
+    return G - (G & n)*n + p1.r*(p1.omega ^ n) + p2.r*(p2.omega ^ n);
+}
+
+
+Foam::cohesiveHardSphereLaw::exchange Foam::cohesiveHardSphereLaw::impulse
+(
+    const sphere& p1,
+    const sphere& p2,
+    const vector& n
+) const
+{
+    const scalar m = mEff(p1, p2);
+    const vector G0(p1.U - p2.U);
+    const scalar nG0 = n & G0;
+
+    exchange ex;
+
+    ex.Jna = -m*(1 + e_)*nG0;
+
+    const cohesionModel::impulse cohesive = cohesion_->Jnc(m, rEff(p1, p2), nG0);
+    ex.Jnc = cohesive.Jnc;
+    ex.tc = cohesive.tc;
+
+    const vector Gct0(Gct(p1, p2, n));
+    const scalar magGct0 = mag(Gct0);
+    ex.t = magGct0 > 0 ? Gct0/magGct0 : Zero;
+
+    // Cohesion presses the surfaces together: it adds to the friction load
+    const scalar JtSlide = -f_*(mag(ex.Jna) + ex.Jnc);
+    const scalar JtStick = -(2.0/7.0)*m*magGct0;
+
+    // Eq. 9; without slip, or at exact equality, the pair sticks
+    ex.sliding = JtSlide > JtStick;
+    ex.Jt = ex.sliding ? JtSlide : JtStick;
+
+    ex.normalCaptured = ex.Jnc > m*e_*nG0;
+
+    // Both sides negative: friction must stop the relative translation
+    const scalar Jtl = -m*(ex.t & G0);
+    ex.tangentialCaptured = ex.Jt < Jtl;
+
+    return ex;
+}
+
+
+bool Foam::cohesiveHardSphereLaw::agglomerates(const exchange& ex) const
+{
+    if (!agglomeration_ || !ex.normalCaptured)
+    {
+        return false;
+    }
+
+    // Eq. 21 concerns sliding only: a sticking pair has no slip left
+    return
+        !ex.sliding
+     || tangentialCriterion_ == tangentialCriterionType::none
+     || ex.tangentialCaptured;
+}
+
+
+void Foam::cohesiveHardSphereLaw::apply
+(
+    const exchange& ex,
+    const vector& n,
+    sphere& p1,
+    sphere& p2
+)
+{
+    const vector J((ex.Jna + ex.Jnc)*n + ex.Jt*ex.t);
+
+    p1.U += J/p1.m;
+    p2.U -= J/p2.m;
+
+    // -J acts on 2 at -r2 n: the same torque sense as J on 1 at r1 n
+    p1.omega += p1.r*(n ^ J)/p1.I();
+    p2.omega += p2.r*(n ^ J)/p2.I();
+}
+
+
+Foam::cohesiveHardSphereLaw::sphere Foam::cohesiveHardSphereLaw::agglomerate
+(
+    const sphere& p1,
+    const sphere& p2
+) const
+{
+    const scalar M = p1.m + p2.m;
+
+    sphere agg;
+    agg.m = M;
+    agg.r = cbrt(pow3(p1.r) + pow3(p2.r));
+
+    // Eq. 24 (x1 + a1 n at contact), exact also slightly off contact
+    agg.x = (p1.m*p1.x + p2.m*p2.x)/M;
+
+    // Eq. 22
+    agg.U = (p1.m*p1.U + p2.m*p2.U)/M;
+
+    // Eq. 27: angular momentum about the centre of mass
+    const vector L
+    (
+        ((p1.x - agg.x) ^ (p1.m*p1.U)) + p1.I()*p1.omega
+      + ((p2.x - agg.x) ^ (p2.m*p2.U)) + p2.I()*p2.omega
+    );
+
+    // Eq. 26: the dumbbell's inertia across the tie-line
+    const scalar Iacross =
+        p1.I() + p2.I() + mEff(p1, p2)*sqr(p1.r + p2.r);
+
+    if (agglomerateInertia_ == agglomerateInertiaType::paper)
+    {
+        // Eq. 23
+        agg.omega = L/Iacross;
+    }
+    else
+    {
+        // Along the tie-line only the spheres' own inertia counts
+        const vector n(normal(p1, p2));
+        const scalar Ialong = p1.I() + p2.I();
+        const scalar Ln = n & L;
+        agg.omega = (Ln/Ialong)*n + (L - Ln*n)/Iacross;
+    }
+
+    return agg;
+}
+
+
+Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
+(
+    const sphere& p1,
+    const sphere& p2
+) const
+{
+    const vector n(normal(p1, p2));
+
+    outcome result;
+    result.agglomerated = false;
+    result.sliding = false;
+    result.Jna = 0;
+    result.Jnc = 0;
+    result.Jt = 0;
+    result.tc = 0;
+    result.repeats = 0;
+    result.p1 = p1;
+    result.p2 = p2;
+
+    for (label exchangei = 0; ; ++exchangei)
+    {
+        const exchange ex(impulse(result.p1, result.p2, n));
+
+        if (exchangei == 0)
+        {
+            result.sliding = ex.sliding;
+        }
+        result.Jna += ex.Jna;
+        result.Jnc += ex.Jnc;
+        result.Jt += ex.Jt;
+        result.tc += ex.tc;
+
+        if (agglomerates(ex) || exchangei == maxRepeats)
+        {
+            result.agglomerated = true;
+            result.agglomerate = agglomerate(result.p1, result.p2);
+            return result;
+        }
+
+        apply(ex, n, result.p1, result.p2);
+
+        // Still approaching in contact: collide again at once
+        const bool approaching = (n & (result.p1.U - result.p2.U)) > 0;
+
+        if (!agglomeration_ || !approaching)
+        {
+            return result;
+        }
+        ++result.repeats;
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,293 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::cohesiveHardSphereLaw
+
+Description
+    The collision law of Kosinski & Hoffmann, "An extension of the
+    hard-sphere particle-particle collision model to study agglomeration",
+    Chem. Eng. Sci. 65 (2010) 3231-3239: impulse arithmetic on two spheres
+    in contact, and nothing of clouds.
+
+    Particle 1 receives the impulse J = Jn n + Jt t, particle 2 receives -J;
+    n points from 1 to 2 and G0 = v1 - v2, so the pair approaches when
+    n.G0 > 0. Equation numbers are the paper's:
+    - Jn = Jn,a + Jn,c, Jn,a = -m*(1 + e) n.G0 (Eqs. 4, 5), Jn,c from the
+      selected cohesionModel;
+    - slip of the contact point Gct0 (Eq. 10), t = Gct0/|Gct0|;
+    - sliding throughout when f(|Jn,a| + Jn,c) < (2/7) m*|Gct0|, then
+      Jt = -f(|Jn,a| + Jn,c) (Eq. 7); otherwise sliding stops and
+      Jt = -(2/7) m*|Gct0| (Eq. 13); no slip sticks with Jt = 0;
+    - agglomeration when Jn,c > m* e n.G0 (Eq. 20) and, when sliding and
+      tangentialCriterion is paper, Jt < Jtl = -m* t.G0 (Eq. 21, signed);
+    - the agglomerate (Eqs. 22-27) replaces both: one sphere of the summed
+      volume at the centre of mass, with the momentum of the pair and
+      angular velocity from the angular momentum about the centre of mass,
+      by the dumbbell's inertia across the tie-line (Eq. 26, paper) or by
+      its full inertia tensor (tensor).
+
+    A sliding pair that passes Eq. 20 but not Eq. 21 leaves still
+    approaching, n.G = -e n.G0 + Jn,c/m* > 0: it is still in contact and is
+    collided again at once, until it separates or agglomerates (Eq. 20 alone
+    decides once it sticks). These repeats are counted; after maxRepeats
+    the pair is agglomerated (only friction-free sliding gets there).
+    With agglomeration off every collision is one exchange and bounces.
+
+    Usage, in the cohesiveHardSphereCoeffs dictionary:
+    \verbatim
+    e                    0.9;       // normal restitution [-], in [0, 1]
+    f                    0.15;      // dynamic friction coefficient [-], >= 0
+    tangentialCriterion  paper;     // paper: Eq. 21 as printed | none: Eq. 20 alone
+    agglomerateInertia   paper;     // paper: Eq. 26 scalar | tensor: 3-D dumbbell
+    agglomeration        on;        // off: every collision bounces
+    cohesion             hamakerContact;   // none | hamakerContact | constantImpulse
+    hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; Dc 2e-10; Ct 1.43; }
+    constantImpulseCoeffs { Jnc 1e-14; }
+    \endverbatim
+
+SourceFiles
+    cohesiveHardSphereLaw.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesiveHardSphereLaw_H
+#define cohesiveHardSphereLaw_H
+
+#include "cohesionModel.H"
+#include "vector.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class cohesiveHardSphereLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+class cohesiveHardSphereLaw
+{
+public:
+
+    // Public data types
+
+        //- Whether Eq. 21 takes part in the agglomeration decision
+        enum class tangentialCriterionType { paper, none };
+
+        //- Inertia by which the agglomerate's spin is found
+        enum class agglomerateInertiaType { paper, tensor };
+
+        //- The state of one sphere
+        struct sphere
+        {
+            //- Mass [kg]
+            scalar m;
+
+            //- Radius [m]
+            scalar r;
+
+            //- Centre [m]
+            vector x;
+
+            //- Velocity [m/s]
+            vector U;
+
+            //- Angular velocity [rad/s]
+            vector omega;
+
+            //- Moment of inertia of a solid sphere, (2/5) m r^2
+            scalar I() const
+            {
+                return 0.4*m*r*r;
+            }
+        };
+
+        //- One impulse exchange between two spheres in contact
+        struct exchange
+        {
+            //- Repulsive normal impulse on particle 1, Jn,a <= 0 [N s]
+            scalar Jna;
+
+            //- Cohesive normal impulse on particle 1, Jn,c >= 0 [N s]
+            scalar Jnc;
+
+            //- Tangential impulse on particle 1 along t, Jt <= 0 [N s]
+            scalar Jt;
+
+            //- Contact duration of the cohesion law [s]
+            scalar tc;
+
+            //- Unit slip direction (zero without slip)
+            vector t;
+
+            //- Sliding throughout (case 1) rather than sticking (case 2)
+            bool sliding;
+
+            //- Eq. 20 holds: the cohesive impulse cancels the rebound
+            bool normalCaptured;
+
+            //- Eq. 21 holds: friction stops the relative translation
+            bool tangentialCaptured;
+        };
+
+        //- The result of one collision, repeats included
+        struct outcome
+        {
+            //- The pair formed an agglomerate
+            bool agglomerated;
+
+            //- Regime of the first exchange
+            bool sliding;
+
+            //- Impulses and contact times summed over all exchanges
+            scalar Jna;
+            scalar Jnc;
+            scalar Jt;
+            scalar tc;
+
+            //- Immediate re-collisions (paper reading of Eq. 21)
+            label repeats;
+
+            //- The pair after a bounce
+            sphere p1;
+            sphere p2;
+
+            //- The agglomerate
+            sphere agglomerate;
+        };
+
+
+    // Static data
+
+        //- Names of tangentialCriterionType, in order
+        static const wordList tangentialCriterionNames;
+
+        //- Names of agglomerateInertiaType, in order
+        static const wordList agglomerateInertiaNames;
+
+        //- Cap on the immediate re-collisions of one collision
+        static const label maxRepeats = 100;
+
+
+private:
+
+    // Private data
+
+        //- Normal restitution coefficient [-]
+        scalar e_;
+
+        //- Dynamic friction coefficient [-]
+        scalar f_;
+
+        //- Eq. 21 in or out of the agglomeration decision
+        tangentialCriterionType tangentialCriterion_;
+
+        //- Inertia of the agglomerate
+        agglomerateInertiaType agglomerateInertia_;
+
+        //- Whether captured pairs agglomerate
+        bool agglomeration_;
+
+        //- The cohesion law giving Jn,c
+        autoPtr<cohesionModel> cohesion_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the cohesiveHardSphereCoeffs dictionary
+        explicit cohesiveHardSphereLaw(const dictionary& coeffs);
+
+
+    // Member Functions
+
+        // Access
+
+            scalar e() const
+            {
+                return e_;
+            }
+
+            scalar f() const
+            {
+                return f_;
+            }
+
+            tangentialCriterionType tangentialCriterion() const
+            {
+                return tangentialCriterion_;
+            }
+
+            agglomerateInertiaType agglomerateInertia() const
+            {
+                return agglomerateInertia_;
+            }
+
+            bool agglomeration() const
+            {
+                return agglomeration_;
+            }
+
+            const cohesionModel& cohesion() const
+            {
+                return *cohesion_;
+            }
+
+
+        // The law
+
+            //- Effective mass m* = m1 m2/(m1 + m2)
+            static scalar mEff(const sphere& p1, const sphere& p2);
+
+            //- Effective radius r* = r1 r2/(r1 + r2)
+            static scalar rEff(const sphere& p1, const sphere& p2);
+
+            //- Unit normal from particle 1 to particle 2
+            static vector normal(const sphere& p1, const sphere& p2);
+
+            //- Slip velocity of the contact point, Gct0 (Eq. 10)
+            static vector Gct(const sphere& p1, const sphere& p2, const vector& n);
+
+            //- One impulse exchange of a pair approaching along n
+            exchange impulse
+            (
+                const sphere& p1,
+                const sphere& p2,
+                const vector& n
+            ) const;
+
+            //- Whether the exchange forms an agglomerate (Eqs. 20, 21)
+            bool agglomerates(const exchange& ex) const;
+
+            //- Apply the exchange to both spheres (Eq. 6)
+            static void apply
+            (
+                const exchange& ex,
+                const vector& n,
+                sphere& p1,
+                sphere& p2
+            );
+
+            //- The agglomerate of a pair in contact (Eqs. 22-27)
+            sphere agglomerate(const sphere& p1, const sphere& p2) const;
+
+            //- The whole collision of an approaching pair in contact
+            outcome collide(const sphere& p1, const sphere& p2) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
