@@ -269,10 +269,11 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
 
         apply(ex, n, result.p1, result.p2);
 
-        // Still approaching in contact: collide again at once
-        const bool approaching = (n & (result.p1.U - result.p2.U)) > 0;
-
-        if (!agglomeration_ || !approaching)
+        // Eq. 20 held, so n.G = -e n.G0 + Jn,c/m* > 0: the pair is still in
+        // contact and approaching, and collides again at once. (Decided by
+        // Eq. 20 rather than by the sign of the rounded n.G, which e = 0
+        // would leave at +-1e-18.)
+        if (!agglomeration_ || !ex.normalCaptured)
         {
             return result;
         }

@@ -1,0 +1,140 @@
+"""Python front end of the single-collision calculator `cohesiveCollide`.
+
+Writes the calculator's dictionary file from Python values, runs it, and
+reads its JSON lines back. Also the closed forms of ../shared/model.md that
+scripts and tests compare the calculator with.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+
+import numpy as np
+
+# The paper's material and collision coefficients (Section 7).
+PAPER_COEFFS = {
+    "e": 0.9,
+    "f": 0.15,
+    "tangentialCriterion": "paper",
+    "agglomerateInertia": "paper",
+    "agglomeration": "on",
+    "cohesion": "hamakerContact",
+    "hamakerContactCoeffs": {"A": 1e-19, "E": 7e10, "nu": 0.16,
+                             "Dc": 2e-10, "Ct": 1.43},
+    "constantImpulseCoeffs": {"Jnc": 1e-14},
+}
+
+
+class CalculatorError(RuntimeError):
+    """cohesiveCollide stopped with an error; its message is in stderr."""
+
+    def __init__(self, returncode, stderr):
+        super().__init__(f"cohesiveCollide exited {returncode}:\n{stderr}")
+        self.returncode = returncode
+        self.stderr = stderr
+
+
+def foam_value(v):
+    """One value in OpenFOAM dictionary syntax."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return "(" + " ".join(foam_value(x) for x in v) + ")"
+    return repr(float(v))
+
+
+def foam_dict(d, indent=""):
+    """The entries of a (nested) mapping in OpenFOAM dictionary syntax."""
+    lines = []
+    for key, value in d.items():
+        if isinstance(value, dict):
+            lines.append(f"{indent}{key}\n{indent}{{")
+            lines.append(foam_dict(value, indent + "    "))
+            lines.append(f"{indent}}}")
+        else:
+            lines.append(f"{indent}{key} {foam_value(value)};")
+    return "\n".join(lines)
+
+
+def sphere_mass(d, rho):
+    return rho * math.pi * d**3 / 6
+
+
+def pair_at_contact(d1, d2, n, U1, U2, omega1=(0, 0, 0), omega2=(0, 0, 0),
+                    rho1=2200.0, rho2=2200.0, x1=(0, 0, 0)):
+    """A pair entry with particle 2 touching particle 1 along unit normal n."""
+    n = np.asarray(n, float)
+    n = n / np.linalg.norm(n)
+    x1 = np.asarray(x1, float)
+    return {
+        "d1": d1, "d2": d2, "rho1": rho1, "rho2": rho2,
+        "x1": x1, "x2": x1 + 0.5 * (d1 + d2) * n,
+        "U1": np.asarray(U1, float), "U2": np.asarray(U2, float),
+        "omega1": np.asarray(omega1, float), "omega2": np.asarray(omega2, float),
+    }
+
+
+def executable():
+    exe = shutil.which("cohesiveCollide")
+    if exe is None:
+        raise FileNotFoundError(
+            "cohesiveCollide is not on PATH: run scripts/setup.sh, then "
+            "'source scripts/env.sh'")
+    return exe
+
+
+def dictionary_text(coeffs, pairs):
+    """The calculator's input file: coefficients and pairs."""
+    body = [foam_dict({"cohesiveHardSphereCoeffs": coeffs}), "pairs", "("]
+    for p in pairs:
+        body.append("    {")
+        body.append(foam_dict(p, "        "))
+        body.append("    }")
+    body.append(");")
+    return "\n".join(body) + "\n"
+
+
+def run_text(text):
+    """Run the calculator on a dictionary file's text; a list of results."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "pairs.dict")
+        with open(path, "w") as fh:
+            fh.write(text)
+        proc = subprocess.run([executable(), path], cwd=tmp,
+                              capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise CalculatorError(proc.returncode, proc.stderr + proc.stdout)
+    results = [json.loads(line) for line in proc.stdout.splitlines()
+               if line.startswith("{")]
+    for r in results:
+        for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega"):
+            if key in r:
+                r[key] = np.array(r[key])
+    return results
+
+
+def run(coeffs, pairs):
+    """Collide each pair once; one result mapping per pair, in order."""
+    results = run_text(dictionary_text(coeffs, pairs))
+    if len(results) != len(pairs):
+        raise RuntimeError(f"{len(pairs)} pairs in, {len(results)} results out")
+    return results
+
+
+def effective_properties(d1, d2, rho1, rho2):
+    m1, m2 = sphere_mass(d1, rho1), sphere_mass(d2, rho2)
+    r1, r2 = d1 / 2, d2 / 2
+    return m1 * m2 / (m1 + m2), r1 * r2 / (r1 + r2)
+
+
+def critical_speed(d1, d2, rho1=2200.0, rho2=2200.0, coeffs=PAPER_COEFFS):
+    """Closed-form critical normal approach speed of hamakerContact
+    (model.md): below it Eq. 20 holds and a sticking pair agglomerates."""
+    h = coeffs["hamakerContactCoeffs"]
+    mEff, rEff = effective_properties(d1, d2, rho1, rho2)
+    EEff = h["E"] / (2 * (1 - h["nu"] ** 2))
+    K = (h.get("Ct", 1.43) / 6) * (mEff**2 / EEff**2) ** 0.2 \
+        * h["A"] * rEff**0.8 / h.get("Dc", 2e-10) ** 2
+    return (K / (mEff * coeffs["e"])) ** (5 / 6)

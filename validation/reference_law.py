@@ -1,0 +1,124 @@
+"""An independent Python implementation of the cohesive hard-sphere law,
+written from the paper's closed forms (Eqs. 8a-d, 14a-d, 20-27, 29-31) rather
+than from the C++ code's impulse arithmetic, so that the two check each other.
+"""
+import math
+
+import numpy as np
+
+MAX_REPEATS = 100  # the C++ law's cap on immediate re-collisions
+
+
+def jnc_hamaker(mEff, rEff, nG0, A, E, nu, Dc=2e-10, Ct=1.43):
+    """Eq. 31 and Eq. 29: (Jnc, tc)."""
+    EEff = 1.0 / (2 * (1 - nu**2) / E)
+    tc = Ct * (mEff**2 / (EEff**2 * rEff * nG0)) ** 0.2
+    return tc * A * rEff / (6 * Dc**2), tc
+
+
+def cohesion_impulse(coeffs, mEff, rEff, nG0):
+    law = coeffs["cohesion"]
+    if law == "none":
+        return 0.0, 0.0
+    if law == "constantImpulse":
+        return coeffs["constantImpulseCoeffs"]["Jnc"], 0.0
+    h = coeffs["hamakerContactCoeffs"]
+    return jnc_hamaker(mEff, rEff, nG0, h["A"], h["E"], h["nu"],
+                       h.get("Dc", 2e-10), h.get("Ct", 1.43))
+
+
+class Sphere:
+    def __init__(self, d, rho, x, U, omega):
+        self.r = d / 2
+        self.m = rho * math.pi * d**3 / 6
+        self.I = 0.4 * self.m * self.r**2
+        self.x = np.asarray(x, float)
+        self.U = np.asarray(U, float)
+        self.omega = np.asarray(omega, float)
+
+
+def one_exchange(coeffs, s1, s2, n):
+    """The paper's post-collision velocities of one exchange and the
+    quantities that decide agglomeration."""
+    e, f = coeffs["e"], coeffs["f"]
+    M = s1.m + s2.m
+    mEff = s1.m * s2.m / M
+    rEff = s1.r * s2.r / (s1.r + s2.r)
+    G0 = s1.U - s2.U
+    nG0 = n @ G0
+    Jnc, tc = cohesion_impulse(coeffs, mEff, rEff, nG0)
+    Jna = -mEff * (1 + e) * nG0
+    Gct0 = G0 - nG0 * n + s1.r * np.cross(s1.omega, n) + s2.r * np.cross(s2.omega, n)
+    slip = np.linalg.norm(Gct0)
+    t = Gct0 / slip if slip > 0 else np.zeros(3)
+    # Eq. 12 form of the sliding criterion (with Eq. 9), cohesion included
+    sliding = f * (-Jna + Jnc) < (2 / 7) * mEff * slip
+    nxt = np.cross(n, t)
+    if sliding:
+        Jt = (Jna - Jnc) * f                                    # Eq. 7
+        U1 = s1.U + Jnc / s1.m * (n - f * t) - s2.m / M * (1 + e) * nG0 * (n + f * t)
+        U2 = s2.U - Jnc / s2.m * (n - f * t) + s1.m / M * (1 + e) * nG0 * (n + f * t)
+        w1 = s1.omega + 5 / (2 * s1.r) * nxt * f * (-Jnc / s1.m - s2.m / M * (1 + e) * nG0)
+        w2 = s2.omega + 5 / (2 * s2.r) * nxt * f * (-Jnc / s2.m - s1.m / M * (1 + e) * nG0)
+    else:
+        Jt = -(2 / 7) * mEff * slip                              # Eq. 13
+        U1 = s1.U + (Jnc / s1.m - s2.m / M * (1 + e) * nG0) * n - 2 / 7 * s2.m / M * slip * t
+        U2 = s2.U - (Jnc / s2.m - s1.m / M * (1 + e) * nG0) * n + 2 / 7 * s1.m / M * slip * t
+        w1 = s1.omega - 5 / (7 * s1.r) * s2.m / M * slip * nxt
+        w2 = s2.omega - 5 / (7 * s2.r) * s1.m / M * slip * nxt
+    Jtl = -mEff * (t @ G0)                                       # Eq. 18
+    captured_n = Jnc > mEff * e * nG0                            # Eq. 20
+    captured_t = Jt < Jtl                                        # Eq. 21
+    return dict(Jna=Jna, Jnc=Jnc, Jt=Jt, tc=tc, sliding=sliding,
+                captured_n=captured_n, captured_t=captured_t,
+                U1=U1, U2=U2, omega1=w1, omega2=w2)
+
+
+def agglomerate(coeffs, s1, s2, n):
+    """Eqs. 22-27, with the contact geometry of Eq. 24."""
+    M = s1.m + s2.m
+    mEff = s1.m * s2.m / M
+    a1 = (s1.r + s2.r) * s2.m / M
+    a2 = (s1.r + s2.r) * s1.m / M
+    x = s1.x + a1 * n
+    U = (s1.m * s1.U + s2.m * s2.U) / M
+    M1 = np.cross(-a1 * n, s1.m * s1.U) + s1.I * s1.omega
+    M2 = np.cross(a2 * n, s2.m * s2.U) + s2.I * s2.omega
+    Iagg = 0.4 * (s1.m * s1.r**2 + s2.m * s2.r**2) + mEff * (s1.r + s2.r) ** 2
+    if coeffs["agglomerateInertia"] == "paper":
+        omega = (M1 + M2) / Iagg
+    else:
+        Ialong = 0.4 * (s1.m * s1.r**2 + s2.m * s2.r**2)
+        nn = np.outer(n, n)
+        Itensor = Ialong * nn + Iagg * (np.eye(3) - nn)
+        omega = np.linalg.solve(Itensor, M1 + M2)
+    d = 2 * (s1.r**3 + s2.r**3) ** (1 / 3)
+    return dict(d=d, x=x, U=U, omega=omega, m=M)
+
+
+def collide(coeffs, pair):
+    """The whole collision, with the paper reading's immediate repeats."""
+    s1 = Sphere(pair["d1"], pair["rho1"], pair["x1"], pair["U1"], pair["omega1"])
+    s2 = Sphere(pair["d2"], pair["rho2"], pair["x2"], pair["U2"], pair["omega2"])
+    n = (s2.x - s1.x) / np.linalg.norm(s2.x - s1.x)
+    on = coeffs["agglomeration"] in ("on", "yes", "true")
+    paper = coeffs["tangentialCriterion"] == "paper"
+    sums = dict(Jna=0.0, Jnc=0.0, Jt=0.0, tc=0.0)
+    regime = None
+    repeats = 0
+    while True:
+        ex = one_exchange(coeffs, s1, s2, n)
+        regime = regime or ("slide" if ex["sliding"] else "stick")
+        for k in sums:
+            sums[k] += ex[k]
+        forms = on and ex["captured_n"] and (
+            not ex["sliding"] or not paper or ex["captured_t"])
+        if forms or repeats == MAX_REPEATS:
+            out = dict(outcome="agglomerate", regime=regime, repeats=repeats, **sums)
+            out.update(agglomerate(coeffs, s1, s2, n))
+            return out
+        s1.U, s2.U, s1.omega, s2.omega = ex["U1"], ex["U2"], ex["omega1"], ex["omega2"]
+        if not on or not ex["captured_n"]:
+            return dict(outcome="bounce", regime=regime, repeats=repeats,
+                        U1=s1.U, U2=s2.U, omega1=s1.omega, omega2=s2.omega, **sums)
+        repeats += 1

@@ -1,0 +1,167 @@
+"""Every bad input stops the calculator with a FatalIOError that names the
+keyword, the value and the allowed range; nothing is clamped."""
+import copy
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import cohesive_collide as cc
+
+GOOD_PAIR = cc.pair_at_contact(10e-6, 10e-6, (1, 0, 0), (0.1, 0, 0), (0, 0, 0))
+
+
+def error_of(coeffs=None, pairs=None):
+    with pytest.raises(cc.CalculatorError) as info:
+        cc.run(coeffs or cc.PAPER_COEFFS, pairs or [GOOD_PAIR])
+    assert info.value.returncode == 1
+    assert "FOAM FATAL" in info.value.stderr
+    return " ".join(info.value.stderr.split())
+
+
+def changed(path, value):
+    c = copy.deepcopy(cc.PAPER_COEFFS)
+    d = c
+    for key in path[:-1]:
+        d = d[key]
+    if value is None:
+        del d[path[-1]]
+    else:
+        d[path[-1]] = value
+    return c
+
+
+H = "hamakerContactCoeffs"
+BAD_SCALARS = [
+    (("e",), 1.5, "[0, 1]"),
+    (("e",), -0.1, "[0, 1]"),
+    (("f",), -0.01, "[0, inf)"),
+    ((H, "A"), -1e-19, "[0, inf)"),
+    ((H, "E"), 0.0, "(0, inf)"),
+    ((H, "E"), -7e10, "(0, inf)"),
+    ((H, "nu"), 0.5, "(-1, 0.5)"),
+    ((H, "nu"), -1.0, "(-1, 0.5)"),
+    ((H, "Dc"), 0.0, "(0, inf)"),
+    ((H, "Ct"), -1.43, "(0, inf)"),
+    (("constantImpulseCoeffs", "Jnc"), -1e-14, "[0, inf)"),
+]
+
+
+@pytest.mark.parametrize("path,value,allowed", BAD_SCALARS,
+                         ids=[f"{p[-1]}={v}" for p, v, _ in BAD_SCALARS])
+def test_bad_scalar_names_keyword_value_and_range(path, value, allowed):
+    c = changed(path, value)
+    if path[0] == "constantImpulseCoeffs":
+        c["cohesion"] = "constantImpulse"
+    msg = error_of(c)
+    key = path[-1]
+    assert f"keyword '{key}'" in msg
+    assert f"{key} = {value:g}" in msg
+    assert f"allowed range {allowed}" in msg
+
+
+BAD_WORDS = [
+    ("tangentialCriterion", "Eq21", "(paper none)"),
+    ("agglomerateInertia", "matrix", "(paper tensor)"),
+    ("agglomeration", "maybe", "on/off"),
+    ("cohesion", "liquidBridge", "constantImpulse hamakerContact none"),
+]
+
+
+@pytest.mark.parametrize("key,word,allowed", BAD_WORDS, ids=[k for k, _, _ in BAD_WORDS])
+def test_unknown_word_names_keyword_value_and_choices(key, word, allowed):
+    msg = error_of(changed((key,), word))
+    assert f"keyword '{key}'" in msg
+    assert f"{key} = {word}" in msg
+    assert allowed in msg.replace("3(", "(").replace("2(", "(")
+
+
+@pytest.mark.parametrize("key", ["e", "f", "tangentialCriterion", "agglomerateInertia",
+                                 "agglomeration", "cohesion"])
+def test_required_keywords_have_no_default(key):
+    msg = error_of(changed((key,), None))
+    assert f"'{key}'" in msg and "not found" in msg
+
+
+@pytest.mark.parametrize("key", ["A", "E", "nu"])
+def test_required_hamaker_coefficients_have_no_default(key):
+    msg = error_of(changed((H, key), None))
+    assert f"'{key}'" in msg and "not found" in msg
+
+
+def test_missing_law_coefficients_dictionary():
+    c = changed((H,), None)
+    assert "hamakerContactCoeffs" in error_of(c)
+    c = changed(("constantImpulseCoeffs",), None)
+    c["cohesion"] = "constantImpulse"
+    assert "constantImpulseCoeffs" in error_of(c)
+
+
+def test_unused_law_needs_no_coefficients():
+    c = changed((H,), None)
+    c["cohesion"] = "none"
+    (r,) = cc.run(c, [GOOD_PAIR])
+    assert r["Jnc"] == 0
+
+
+def test_pair_not_at_contact():
+    p = dict(GOOD_PAIR, x2=GOOD_PAIR["x2"] * (1 + 2e-6))
+    msg = error_of(pairs=[GOOD_PAIR, p])
+    assert "pairs[1]" in msg and "not in contact" in msg and "1e-6" in msg
+    # Within the tolerance it is accepted
+    cc.run(cc.PAPER_COEFFS, [dict(GOOD_PAIR, x2=GOOD_PAIR["x2"] * (1 + 5e-7))])
+
+
+def test_pair_not_approaching():
+    p = dict(GOOD_PAIR, U1=np.array([-0.1, 0, 0]))
+    msg = error_of(pairs=[p])
+    assert "pairs[0]" in msg and "not approaching" in msg
+    msg = error_of(pairs=[dict(GOOD_PAIR, U1=np.array([0.0, 0.3, 0]))])
+    assert "not approaching" in msg
+
+
+@pytest.mark.parametrize("key", ["d1", "d2", "rho1", "rho2"])
+def test_pair_sizes_and_densities_positive(key):
+    p = dict(GOOD_PAIR)
+    p[key] = -1.0 if key.startswith("rho") else 0.0
+    msg = error_of(pairs=[p])
+    assert f"pairs[0]: {key} = " in msg and "must be > 0" in msg
+
+
+def test_pair_missing_entry():
+    p = dict(GOOD_PAIR)
+    del p["omega2"]
+    msg = error_of(pairs=[p])
+    assert "'omega2'" in msg and "pairs/0" in msg
+
+
+def test_missing_file_and_help():
+    exe = cc.executable()
+    proc = subprocess.run([exe, "/nonexistent/pairs.dict"], capture_output=True, text=True)
+    assert proc.returncode != 0 and "Cannot read" in proc.stderr
+    proc = subprocess.run([exe, "-help"], capture_output=True, text=True)
+    assert proc.returncode == 0
+    for word in ("dictFile", "cohesiveHardSphereCoeffs", "pairs", "outcome", "repeats"):
+        assert word in proc.stdout
+
+
+def test_output_is_one_json_line_per_pair_with_17_digits():
+    pairs = [GOOD_PAIR, cc.pair_at_contact(10e-6, 10e-6, (1, 0, 0), (0.01, 0, 0), (0, 0, 0))]
+    text = cc.dictionary_text(cc.PAPER_COEFFS, pairs)
+    import tempfile
+    with tempfile.TemporaryDirectory() as tmp:
+        path = os.path.join(tmp, "p.dict")
+        open(path, "w").write(text)
+        out = subprocess.run([cc.executable(), path], capture_output=True, text=True,
+                             check=True).stdout.splitlines()
+    assert len(out) == 2
+    assert '"outcome": "bounce"' in out[0] and '"U1": [' in out[0]
+    assert '"outcome": "agglomerate"' in out[1] and '"omega": [' in out[1]
+    # Every number as C's %.17g prints it: 17 significant digits, enough to
+    # round-trip a double (trailing zeros dropped)
+    import re
+    numbers = re.findall(r"-?\d[\d.e+-]*", out[0] + out[1])
+    assert len(numbers) > 20
+    for token in numbers:
+        assert token == "%.17g" % float(token)
