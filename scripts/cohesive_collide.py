@@ -138,3 +138,24 @@ def critical_speed(d1, d2, rho1=2200.0, rho2=2200.0, coeffs=PAPER_COEFFS):
     K = (h.get("Ct", 1.43) / 6) * (mEff**2 / EEff**2) ** 0.2 \
         * h["A"] * rEff**0.8 / h.get("Dc", 2e-10) ** 2
     return (K / (mEff * coeffs["e"])) ** (5 / 6)
+
+
+def critical_speed_sweep(coeffs, d1, d2, rho1=2200.0, rho2=2200.0,
+                         lo=1e-4, hi=1.0, rounds=5, points=65):
+    """The critical normal approach speed found through the calculator:
+    head-on, spin-free pairs (which stick, so Eq. 20 alone decides) on ever
+    finer speed grids. Returns (speed, bracket width); raises if the outcome
+    is not agglomerate below and bounce above a single threshold."""
+    n = np.array([1.0, 1.0, 0.0]) / math.sqrt(2)
+    for _ in range(rounds):
+        speeds = np.linspace(lo, hi, points)
+        pairs = [pair_at_contact(d1, d2, n, v * n, (0, 0, 0), rho1=rho1, rho2=rho2)
+                 for v in speeds]
+        outcome = [r["outcome"] for r in run(coeffs, pairs)]
+        if "bounce" not in outcome or outcome[0] != "agglomerate":
+            raise RuntimeError(f"no threshold in [{lo}, {hi}] m/s")
+        k = outcome.index("bounce")
+        if any(o != "bounce" for o in outcome[k:]):
+            raise RuntimeError("the outcome changes more than once with speed")
+        lo, hi = speeds[k - 1], speeds[k]
+    return 0.5 * (lo + hi), hi - lo

@@ -235,25 +235,9 @@ def test_contact_time_coefficient_and_defaults():
     assert r_dc["Jnc"] == pytest.approx(r_paper["Jnc"] / 4, rel=1e-14)
 
 
-def bisect_critical_speed(law, d1, d2):
-    """Head-on, no spin (sticking): the speed where bounce turns into
-    agglomerate, bracketed by grids through the calculator."""
-    lo, hi = 1e-4, 1.0
-    for _ in range(5):
-        speeds = np.linspace(lo, hi, 65)
-        pairs = [cc.pair_at_contact(d1, d2, (S45, S45, 0), (v * S45, v * S45, 0), (0, 0, 0))
-                 for v in speeds]
-        outcome = [r["outcome"] for r in cc.run(law, pairs)]
-        k = outcome.index("bounce")
-        assert all(o == "agglomerate" for o in outcome[:k])
-        assert all(o == "bounce" for o in outcome[k:])
-        lo, hi = speeds[k - 1], speeds[k]
-    return 0.5 * (lo + hi), hi - lo
-
-
 @pytest.mark.parametrize("d1,d2,expected", [(10e-6, 10e-6, 0.052), (15e-6, 10e-6, 0.047)])
 def test_critical_approach_speed_closed_form_against_sweep(d1, d2, expected):
-    v_sweep, width = bisect_critical_speed(coeffs(), d1, d2)
+    v_sweep, width = cc.critical_speed_sweep(coeffs(), d1, d2)
     v_closed = cc.critical_speed(d1, d2)
     assert width < 1e-7 * v_closed
     assert v_sweep == pytest.approx(v_closed, rel=1e-6)
