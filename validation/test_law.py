@@ -166,6 +166,7 @@ def test_kinetic_energy_never_rises_without_cohesion():
 def test_classic_limit_head_on_restitution_is_e(e):
     p = cc.pair_at_contact(10e-6, 20e-6, (0, 1, 0), (0.3, 0.5, 0), (0.3, -0.2, 0))
     for law in (coeffs(cohesion="none", e=e),
+                coeffs(cohesion="none", e=e, f=0.0),
                 coeffs(cohesion="constantImpulse", Jnc=0.0, e=e)):
         (r,) = cc.run(law, [p])
         n = normal(p)
@@ -173,7 +174,8 @@ def test_classic_limit_head_on_restitution_is_e(e):
         nG = n @ (r["U1"] - r["U2"])
         assert r["outcome"] == "bounce" and r["Jnc"] == 0
         assert nG == pytest.approx(-e * nG0, abs=1e-14 * nG0)
-        # Head-on without spin: no slip, no tangential impulse, no spin
+        # Head-on without spin: no slip, so no tangential impulse, no spin,
+        # and the regime is stick (also when f = 0 makes both Jt candidates 0)
         assert r["Jt"] == 0 and r["regime"] == "stick"
         assert np.all(r["omega1"] == 0) and np.all(r["omega2"] == 0)
 
