@@ -1,0 +1,94 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::AgglomerateInjector
+
+Description
+    Puts the agglomerates of the cohesive hard-sphere model into a cloud
+    (Kosinski & Hoffmann 2010, Section 7): each one as one new parcel of one
+    particle, at the pair's centre of mass (its image inside the mesh when
+    the pair straddles a cyclic patch), with the agglomerate's diameter,
+    velocity and spin, its density from its mass and volume, and the parcel
+    type and age of a parent. Its spin is the agglomerate's (Eq. 23); as a
+    sphere its angular momentum is then (2/5) M r_agg^2 omega_agg.
+
+SourceFiles
+    AgglomerateInjector.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef AgglomerateInjector_H
+#define AgglomerateInjector_H
+
+#include "cohesiveHardSphereLaw.H"
+#include "periodicLocator.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class AgglomerateInjector Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class AgglomerateInjector
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+
+private:
+
+    // Private data
+
+        CloudType& cloud_;
+
+        const periodicLocator& locator_;
+
+
+public:
+
+    // Constructors
+
+        AgglomerateInjector(CloudType& cloud, const periodicLocator& locator);
+
+
+    // Member Functions
+
+        //- Add the agglomerate as a new parcel like parent, and return it.
+        //  Placed at the parent if its centre of mass cannot be located,
+        //  with a warning, so that no mass is lost.
+        parcelType& inject
+        (
+            const cohesiveHardSphereLaw::sphere& agglomerate,
+            const parcelType& parent
+        );
+
+        //- Remove a parent from the cloud
+        void remove(parcelType& parent);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "AgglomerateInjector.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,539 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "CohesiveHardSphere.H"
+#include "wallPolyPatch.H"
+#include "PstreamBuffers.H"
+#include "HashTable.H"
+
+// * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * * //
+
+template<class CloudType>
+class Foam::CohesiveHardSphere<CloudType>::cellNeighbours
+:
+    public stepCollisions::neighbourSource
+{
+    const labelListList& cellCells_;
+    const labelList& cellStart_;
+    const labelList& cellOf_;
+    const labelListList& rilInverse_;
+    const labelList& imageStart_;
+    const labelList& imageIndex_;
+    const List<vector>& imageShift_;
+    const labelListList& cellWalls_;
+    const List<stepCollisions::wallFace>& walls_;
+
+public:
+
+    cellNeighbours
+    (
+        const labelListList& cellCells,
+        const labelList& cellStart,
+        const labelList& cellOf,
+        const labelListList& rilInverse,
+        const labelList& imageStart,
+        const labelList& imageIndex,
+        const List<vector>& imageShift,
+        const labelListList& cellWalls,
+        const List<stepCollisions::wallFace>& walls
+    )
+    :
+        cellCells_(cellCells),
+        cellStart_(cellStart),
+        cellOf_(cellOf),
+        rilInverse_(rilInverse),
+        imageStart_(imageStart),
+        imageIndex_(imageIndex),
+        imageShift_(imageShift),
+        cellWalls_(cellWalls),
+        walls_(walls)
+    {}
+
+    virtual void neighbours
+    (
+        const label i,
+        DynamicList<stepCollisions::neighbour>& nbrs
+    ) const
+    {
+        const label celli = cellOf_[i];
+
+        for (const label cellj : cellCells_[celli])
+        {
+            for (label j = cellStart_[cellj]; j < cellStart_[cellj + 1]; ++j)
+            {
+                if (j != i)
+                {
+                    nbrs.append(stepCollisions::neighbour{j, Zero});
+                }
+            }
+        }
+
+        // Periodic (and, later, processor) images referred into range
+        for (const label refCelli : rilInverse_[celli])
+        {
+            for
+            (
+                label k = imageStart_[refCelli];
+                k < imageStart_[refCelli + 1];
+                ++k
+            )
+            {
+                nbrs.append
+                (
+                    stepCollisions::neighbour{imageIndex_[k], imageShift_[k]}
+                );
+            }
+        }
+    }
+
+    virtual void wallFaces(const label i, DynamicList<label>& faces) const
+    {
+        faces.append(cellWalls_[cellOf_[i]]);
+    }
+
+    virtual const List<stepCollisions::wallFace>& walls() const
+    {
+        return walls_;
+    }
+};
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::checkCase() const
+{
+    const CloudType& cloud = this->owner();
+
+    if (Pstream::parRun())
+    {
+        FatalErrorInFunction
+            << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+            << " does not run in parallel yet: pairs that straddle processor"
+            << " boundaries would be missed. Run the case undecomposed."
+            << nl << exit(FatalError);
+    }
+
+    if (!cloud.solution().transient())
+    {
+        FatalErrorInFunction
+            << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+            << " needs a transient cloud (solution { transient yes; })"
+            << nl << exit(FatalError);
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::checkParcel
+(
+    const parcelType& p
+) const
+{
+    if (mag(p.nParticle() - 1) > 1e-9)
+    {
+        FatalErrorInFunction
+            << "collisionModel cohesiveHardSphere of cloud "
+            << this->owner().name() << ": a parcel at " << p.position()
+            << " carries nParticle = " << p.nParticle() << " particles."
+            << " Every parcel must be one particle: inject with"
+            << " parcelBasisType fixed and nParticle 1." << nl
+            << exit(FatalError);
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
+(
+    const scalar range
+)
+{
+    const CloudType& cloud = this->owner();
+    const polyMesh& mesh = cloud.mesh();
+
+    Info<< "    cohesiveHardSphere: neighbour range " << range << " m" << endl;
+
+    il_.reset
+    (
+        new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())
+    );
+    range_ = range;
+
+    // dil holds each pair of cells once, under the lower index
+    const labelListList& dil = il_->dil();
+    List<DynamicList<label>> cellCells(mesh.nCells());
+    forAll(dil, celli)
+    {
+        cellCells[celli].append(celli);
+        for (const label cellj : dil[celli])
+        {
+            cellCells[celli].append(cellj);
+            cellCells[cellj].append(celli);
+        }
+    }
+    cellCells_.setSize(mesh.nCells());
+    forAll(cellCells, celli)
+    {
+        cellCells_[celli].transfer(cellCells[celli]);
+    }
+
+    Map<label> wallOfFace(2*walls_.size());
+    label wallFacei = 0;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            forAll(patch, i)
+            {
+                wallOfFace.insert(patch.start() + i, wallFacei++);
+            }
+        }
+    }
+
+    const labelListList& dwfil = il_->dwfil();
+    cellWalls_.setSize(mesh.nCells());
+    forAll(dwfil, celli)
+    {
+        cellWalls_[celli].setSize(dwfil[celli].size());
+        forAll(dwfil[celli], i)
+        {
+            cellWalls_[celli][i] = wallOfFace[dwfil[celli][i]];
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::writeCounts
+(
+    const stepCollisions::counts& step
+)
+{
+    collisions_ += step.collisions;
+    bounces_ += step.bounces;
+    agglomerations_ += step.agglomerations;
+    repeats_ += step.repeats;
+    wallCollisions_ += step.wallCollisions;
+
+    const label nParcels = this->owner().size();
+
+    Info<< "    cohesiveHardSphere: " << step.collisions << " collisions ("
+        << step.bounces << " bounces, " << step.agglomerations
+        << " agglomerations, " << step.repeats << " repeats), "
+        << step.wallCollisions << " wall collisions; cumulative "
+        << collisions_ << " collisions, " << agglomerations_
+        << " agglomerations, " << wallCollisions_ << " wall collisions"
+        << endl;
+
+    if (step.overlapping)
+    {
+        Info<< "    cohesiveHardSphere: " << step.overlapping
+            << " pairs collided while overlapping" << endl;
+    }
+    if (step.capped)
+    {
+        WarningInFunction
+            << step.capped << " contacts not collided in this step: a"
+            << " particle reached " << stepCollisions::maxCollisionsPerSphere
+            << " collisions in one step (inelastic collapse?)" << endl;
+    }
+
+    if (Pstream::master())
+    {
+        OFstream& os = file_.file();
+        os  << this->owner().db().time().timeName() << tab
+            << collisions_ << tab << bounces_ << tab << agglomerations_ << tab
+            << repeats_ << tab << wallCollisions_ << tab << nParcels << endl;
+    }
+
+    if (this->writeTime())
+    {
+        this->setModelProperty("collisions", collisions_);
+        this->setModelProperty("bounces", bounces_);
+        this->setModelProperty("agglomerations", agglomerations_);
+        this->setModelProperty("repeats", repeats_);
+        this->setModelProperty("wallCollisions", wallCollisions_);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    CollisionModel<CloudType>(dict, owner, typeName),
+    law_(this->coeffDict()),
+    locator_(owner.mesh()),
+    injector_(owner, locator_),
+    il_(),
+    range_(0),
+    cellCells_(),
+    walls_(),
+    cellWalls_(),
+    collisions_(0),
+    bounces_(0),
+    agglomerations_(0),
+    repeats_(0),
+    wallCollisions_(0),
+    file_
+    (
+        owner.mesh(),
+        fileName(owner.name())/typeName,
+        "collisions",
+        this->coeffDict()
+    )
+{
+    checkCase();
+
+    // Counts of the run this one continues
+    this->getModelProperty("collisions", collisions_);
+    this->getModelProperty("bounces", bounces_);
+    this->getModelProperty("agglomerations", agglomerations_);
+    this->getModelProperty("repeats", repeats_);
+    this->getModelProperty("wallCollisions", wallCollisions_);
+
+    const polyMesh& mesh = owner.mesh();
+    DynamicList<stepCollisions::wallFace> walls;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            forAll(patch, i)
+            {
+                const label facei = patch.start() + i;
+                walls.append
+                (
+                    stepCollisions::wallFace
+                    {
+                        mesh.faceCentres()[facei],
+                        mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
+                        mesh.faces()[facei].points(mesh.points())
+                    }
+                );
+            }
+        }
+    }
+    walls_.transfer(walls);
+
+    if (Pstream::master())
+    {
+        OFstream& os = file_.file();
+        file_.writeHeader(os, "cohesiveHardSphere collisions, cumulative");
+        file_.writeCommented(os, "Time");
+        for
+        (
+            const char* column
+          : {"collisions", "bounces", "agglomerations", "repeats",
+             "wallCollisions", "parcels"}
+        )
+        {
+            os  << tab << column;
+        }
+        os  << endl;
+    }
+}
+
+
+template<class CloudType>
+Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
+(
+    const CohesiveHardSphere<CloudType>& cm
+)
+:
+    CollisionModel<CloudType>(cm),
+    law_(cm.law_),
+    locator_(cm.owner().mesh()),
+    injector_(const_cast<CloudType&>(cm.owner()), locator_),
+    file_(cm.file_)
+{
+    NotImplemented;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::collide()
+{
+    CloudType& cloud = this->owner();
+    const polyMesh& mesh = cloud.mesh();
+    const scalar dt = cloud.solution().trackTime();
+
+    List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
+
+    // The step's particles, cell by cell, at the start of their straight
+    // paths through the step
+    const label n = cloud.size();
+    List<parcelType*> parcels(n);
+    labelList cellOf(n);
+    labelList cellStart(mesh.nCells() + 1);
+    List<stepCollisions::sphere> spheres(n);
+    List<point> xEnd(n);
+    HashTable<label, labelPair, labelPair::Hash<>> indexOf(2*n);
+
+    scalar rMax = 0;
+    scalar UMax = 0;
+    label i = 0;
+    forAll(occupancy, celli)
+    {
+        cellStart[celli] = i;
+        for (parcelType* pPtr : occupancy[celli])
+        {
+            const parcelType& p = *pPtr;
+            checkParcel(p);
+
+            stepCollisions::sphere& s = spheres[i];
+            xEnd[i] = p.position();
+            s.m = p.mass();
+            s.r = 0.5*p.d();
+            s.U = p.U();
+            s.x = xEnd[i] - s.U*dt;
+            s.omega = p.angularMomentum()/p.momentOfInertia();
+
+            parcels[i] = pPtr;
+            cellOf[i] = celli;
+            indexOf.insert(labelPair(p.origProc(), p.origId()), i);
+
+            rMax = max(rMax, s.r);
+            UMax = max(UMax, mag(s.U));
+            ++i;
+        }
+    }
+    cellStart[mesh.nCells()] = i;
+
+    if (i != n)
+    {
+        FatalErrorInFunction
+            << "The cell occupancy of cloud " << cloud.name() << " holds " << i
+            << " parcels, the cloud " << n << nl << exit(FatalError);
+    }
+
+    // Reach within the step: contact plus both particles' paths, doubled
+    // for paths changed by collisions
+    const scalar range = 2*rMax + 4*UMax*dt;
+    if (n && (!il_.valid() || range > range_))
+    {
+        buildInteractionLists(1.5*range);
+    }
+
+    labelList imageStart(1, label(0));
+    DynamicList<label> imageIndex;
+    DynamicList<vector> imageShift;
+
+    if (il_.valid())
+    {
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        const label startOfRequests = Pstream::nRequests();
+        il_->sendReferredData(occupancy, pBufs);
+        il_->receiveReferredData(pBufs, startOfRequests);
+
+        const List<IDLList<parcelType>>& referred = il_->referredParticles();
+        imageStart.setSize(referred.size() + 1);
+        forAll(referred, refCelli)
+        {
+            imageStart[refCelli] = imageIndex.size();
+            for (const parcelType& q : referred[refCelli])
+            {
+                const label j =
+                    indexOf.lookup(labelPair(q.origProc(), q.origId()), -1);
+                if (j >= 0)
+                {
+                    imageIndex.append(j);
+                    imageShift.append(q.position() - xEnd[j]);
+                }
+            }
+        }
+        imageStart.last() = imageIndex.size();
+    }
+
+    const labelListList noLists(mesh.nCells());
+    const cellNeighbours source
+    (
+        cellCells_,
+        cellStart,
+        cellOf,
+        il_.valid() ? il_->rilInverse() : noLists,
+        imageStart,
+        imageIndex,
+        imageShift,
+        cellWalls_,
+        walls_
+    );
+
+    stepCollisions step(law_, source, dt, spheres);
+    step.run();
+
+    // Particles that collided: new velocity and spin, and where their new
+    // paths end
+    DynamicList<parcelType*> parents;
+    forAll(parcels, i)
+    {
+        parcelType& p = *parcels[i];
+
+        if (!step.alive(i))
+        {
+            parents.append(&p);
+        }
+        else if (step.changed(i))
+        {
+            const stepCollisions::sphere s(step.final(i));
+            p.U() = s.U;
+            p.angularMomentum() = p.momentOfInertia()*s.omega;
+
+            point x(s.x);
+            const label celli = locator_.locate(x);
+            if (celli >= 0)
+            {
+                p.relocate(x, celli);
+            }
+            else
+            {
+                WarningInFunction
+                    << "The new end position " << s.x << " of a parcel is"
+                    << " outside the mesh: left at " << xEnd[i] << endl;
+            }
+        }
+    }
+
+    for (label k = n; k < step.size(); ++k)
+    {
+        if (step.alive(k))
+        {
+            injector_.inject(step.final(k), *parcels[step.host(k)]);
+        }
+    }
+
+    for (parcelType* pPtr : parents)
+    {
+        injector_.remove(*pPtr);
+    }
+
+    // Keep the occupancy true to the cloud (updateCellOccupancy is not ours)
+    if (step.size() > n)
+    {
+        for (DynamicList<parcelType*>& cellParcels : occupancy)
+        {
+            cellParcels.clear();
+        }
+        for (parcelType& p : cloud)
+        {
+            occupancy[p.cell()].append(&p);
+        }
+    }
+
+    writeCounts(step.stepCounts());
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,463 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "stepCollisions.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::stepCollisions::stepCollisions
+(
+    const cohesiveHardSphereLaw& law,
+    const neighbourSource& source,
+    const scalar deltaT,
+    const UList<sphere>& start
+)
+:
+    law_(law),
+    source_(source),
+    deltaT_(deltaT),
+    nStart_(start.size()),
+    spheres_(start),
+    tLast_(start.size(), scalar(0)),
+    version_(start.size(), label(0)),
+    nCollided_(start.size(), label(0)),
+    successor_(start.size(), label(-1)),
+    successorShift_(start.size(), Zero),
+    parents_(start.size(), labelPair(-1, -1)),
+    parentShift_(start.size(), Zero),
+    host_(identity(start.size())),
+    lastPartner_(start.size(), label(-1)),
+    lastTime_(start.size(), scalar(-1))
+{}
+
+
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
+
+Foam::scalar Foam::stepCollisions::contactTime
+(
+    const vector& d,
+    const vector& w,
+    const scalar sigma
+)
+{
+    const scalar b = d & w;
+
+    if (!(b < 0))
+    {
+        return -1;
+    }
+
+    const scalar c = magSqr(d) - sqr(sigma);
+
+    if (c <= 0)
+    {
+        return 0;
+    }
+
+    const scalar a = magSqr(w);
+    const scalar disc = sqr(b) - a*c;
+
+    if (disc < 0)
+    {
+        return -1;
+    }
+
+    // The smaller root, in the form that does not cancel
+    return c/(-b + sqrt(disc));
+}
+
+
+Foam::scalar Foam::stepCollisions::wallContactTime
+(
+    const scalar h,
+    const scalar un,
+    const scalar r
+)
+{
+    if (!(un > 0))
+    {
+        return -1;
+    }
+
+    const scalar gap = -(h + r);
+
+    return gap <= 0 ? 0 : gap/un;
+}
+
+
+bool Foam::stepCollisions::withinFace
+(
+    const point& p,
+    const wallFace& w,
+    const scalar tol
+)
+{
+    const label n = w.points.size();
+
+    for (label i = 0; i < n; ++i)
+    {
+        const point& a = w.points[i];
+        const vector e(w.points[(i + 1) % n] - a);
+
+        // Boundary faces turn anticlockwise about their outward normal
+        if ((((e ^ (p - a)) & w.normal)) < -tol*mag(e))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::point Foam::stepCollisions::positionAt(const label i, const scalar t) const
+{
+    return spheres_[i].x + spheres_[i].U*(t - tLast_[i]);
+}
+
+
+void Foam::stepCollisions::resolve(label& i, vector& shift) const
+{
+    while (successor_[i] >= 0)
+    {
+        shift += successorShift_[i];
+        i = successor_[i];
+    }
+}
+
+
+void Foam::stepCollisions::neighboursOf
+(
+    const label i,
+    DynamicList<neighbour>& nbrs
+) const
+{
+    nbrs.clear();
+
+    // The given spheres behind i, with the shift of each one's frame in i's
+    DynamicList<Tuple2<label, vector>> origins;
+    DynamicList<Tuple2<label, vector>> pending;
+    pending.append(Tuple2<label, vector>(i, Zero));
+
+    while (pending.size())
+    {
+        const Tuple2<label, vector> s(pending.remove());
+        const label j = s.first();
+
+        if (j < nStart_)
+        {
+            origins.append(s);
+        }
+        else
+        {
+            pending.append(Tuple2<label, vector>(parents_[j].first(), s.second()));
+            pending.append
+            (
+                Tuple2<label, vector>
+                (
+                    parents_[j].second(),
+                    s.second() + parentShift_[j]
+                )
+            );
+        }
+    }
+
+    DynamicList<neighbour> raw;
+    for (const Tuple2<label, vector>& o : origins)
+    {
+        raw.clear();
+        source_.neighbours(o.first(), raw);
+
+        for (neighbour nbr : raw)
+        {
+            nbr.shift += o.second();
+            resolve(nbr.index, nbr.shift);
+            if (nbr.index != i)
+            {
+                nbrs.append(nbr);
+            }
+        }
+    }
+}
+
+
+void Foam::stepCollisions::queuePair
+(
+    const label i,
+    const label b,
+    const vector& shift,
+    const scalar t
+)
+{
+    const sphere& si = spheres_[i];
+    const sphere& sb = spheres_[b];
+
+    const scalar tau = contactTime
+    (
+        positionAt(b, t) + shift - positionAt(i, t),
+        sb.U - si.U,
+        si.r + sb.r
+    );
+
+    if (tau < 0 || t + tau > deltaT_)
+    {
+        return;
+    }
+
+    // A pair just collided and left approaching by the law collides once
+    if
+    (
+        tau == 0
+     && lastTime_[i] == t
+     && lastPartner_[i] == b
+    )
+    {
+        return;
+    }
+
+    queue_.push(event{t + tau, i, b, -1, shift, version_[i], version_[b]});
+}
+
+
+void Foam::stepCollisions::queueWall
+(
+    const label i,
+    const label w,
+    const scalar t
+)
+{
+    const sphere& s = spheres_[i];
+    const wallFace& wf = source_.walls()[w];
+
+    const point x(positionAt(i, t));
+    const scalar tau = wallContactTime
+    (
+        (x - wf.centre) & wf.normal,
+        s.U & wf.normal,
+        s.r
+    );
+
+    if (tau < 0 || t + tau > deltaT_)
+    {
+        return;
+    }
+
+    // Where the sphere then touches the plane must be on the face
+    const point xc(x + s.U*tau);
+    const point onPlane(xc - (((xc - wf.centre) & wf.normal))*wf.normal);
+
+    if (!withinFace(onPlane, wf, s.r))
+    {
+        return;
+    }
+
+    queue_.push(event{t + tau, i, -1, w, Zero, version_[i], -1});
+}
+
+
+void Foam::stepCollisions::queueAll(const label i, const scalar t)
+{
+    DynamicList<neighbour> nbrs;
+    neighboursOf(i, nbrs);
+
+    for (const neighbour& nbr : nbrs)
+    {
+        queuePair(i, nbr.index, nbr.shift, t);
+    }
+
+    DynamicList<label> faces;
+    source_.wallFaces(host_[i], faces);
+
+    for (const label w : faces)
+    {
+        queueWall(i, w, t);
+    }
+}
+
+
+void Foam::stepCollisions::collidePair(const event& ev)
+{
+    const label a = ev.a;
+    const label b = ev.b;
+    const scalar t = ev.time;
+
+    if
+    (
+        nCollided_[a] >= maxCollisionsPerSphere
+     || nCollided_[b] >= maxCollisionsPerSphere
+    )
+    {
+        ++counts_.capped;
+        return;
+    }
+
+    sphere p1(spheres_[a]);
+    p1.x = positionAt(a, t);
+    sphere p2(spheres_[b]);
+    p2.x = positionAt(b, t) + ev.shift;
+
+    if (mag(p2.x - p1.x) < (1 - 1e-9)*(p1.r + p2.r))
+    {
+        ++counts_.overlapping;
+    }
+
+    const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
+
+    ++counts_.collisions;
+    counts_.repeats += result.repeats;
+
+    if (result.agglomerated)
+    {
+        ++counts_.agglomerations;
+
+        const label k = spheres_.size();
+        spheres_.append(result.agglomerate);
+        tLast_.append(t);
+        version_.append(1);
+        nCollided_.append(max(nCollided_[a], nCollided_[b]) + 1);
+        successor_.append(-1);
+        successorShift_.append(Zero);
+        parents_.append(labelPair(a, b));
+        parentShift_.append(ev.shift);
+        host_.append(host_[a]);
+        lastPartner_.append(-1);
+        lastTime_.append(-1);
+
+        successor_[a] = k;
+        successorShift_[a] = Zero;
+        successor_[b] = k;
+        successorShift_[b] = -ev.shift;
+        ++version_[a];
+        ++version_[b];
+
+        queueAll(k, t);
+        return;
+    }
+
+    ++counts_.bounces;
+
+    sphere& s1 = spheres_[a];
+    s1.x = p1.x;
+    s1.U = result.p1.U;
+    s1.omega = result.p1.omega;
+
+    sphere& s2 = spheres_[b];
+    s2.x = p2.x - ev.shift;
+    s2.U = result.p2.U;
+    s2.omega = result.p2.omega;
+
+    for (const label i : {a, b})
+    {
+        tLast_[i] = t;
+        ++version_[i];
+        ++nCollided_[i];
+        lastTime_[i] = t;
+    }
+    lastPartner_[a] = b;
+    lastPartner_[b] = a;
+
+    queueAll(a, t);
+    queueAll(b, t);
+}
+
+
+void Foam::stepCollisions::collideWall(const event& ev)
+{
+    const label a = ev.a;
+    const scalar t = ev.time;
+
+    if (nCollided_[a] >= maxCollisionsPerSphere)
+    {
+        ++counts_.capped;
+        return;
+    }
+
+    const vector& n = source_.walls()[ev.wall].normal;
+    sphere& s = spheres_[a];
+
+    // Smooth wall, restitution 1: the normal velocity reverses, the spin stays
+    s.x = positionAt(a, t);
+    s.U -= 2*(s.U & n)*n;
+    tLast_[a] = t;
+    ++version_[a];
+    ++nCollided_[a];
+    ++counts_.wallCollisions;
+
+    queueAll(a, t);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::stepCollisions::run()
+{
+    DynamicList<neighbour> nbrs;
+    DynamicList<label> faces;
+
+    for (label i = 0; i < nStart_; ++i)
+    {
+        // Both orders are queued when both lists hold the pair; the second
+        // is stale once the first has been collided
+        nbrs.clear();
+        source_.neighbours(i, nbrs);
+        for (const neighbour& nbr : nbrs)
+        {
+            if (nbr.index != i)
+            {
+                queuePair(i, nbr.index, nbr.shift, 0);
+            }
+        }
+
+        faces.clear();
+        source_.wallFaces(i, faces);
+        for (const label w : faces)
+        {
+            queueWall(i, w, 0);
+        }
+    }
+
+    while (!queue_.empty())
+    {
+        const event ev(queue_.top());
+        queue_.pop();
+
+        const bool current =
+            successor_[ev.a] < 0
+         && version_[ev.a] == ev.versionA
+         && (
+                ev.b < 0
+             || (successor_[ev.b] < 0 && version_[ev.b] == ev.versionB)
+            );
+
+        if (!current)
+        {
+            continue;
+        }
+
+        if (ev.b < 0)
+        {
+            collideWall(ev);
+        }
+        else
+        {
+            collidePair(ev);
+        }
+    }
+}
+
+
+Foam::stepCollisions::sphere Foam::stepCollisions::final(const label i) const
+{
+    sphere s(spheres_[i]);
+    s.x = positionAt(i, deltaT_);
+    return s;
+}
+
+
+// ************************************************************************* //

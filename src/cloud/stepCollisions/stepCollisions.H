@@ -1,0 +1,334 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::stepCollisions
+
+Description
+    Every contact of one time step, in time order: the hard-sphere event
+    scheme within a step of length deltaT.
+
+    Each sphere moves in a straight line from its start-of-step position
+    until it collides. The instant of contact of a pair is solved from the
+    pair's relative motion, |d + w t| = r1 + r2; the earliest contact of all
+    is collided by the cohesiveHardSphereLaw, the two spheres' later
+    contacts are solved again, and so on to the end of the step. A sphere
+    may therefore collide several times in one step, also with an
+    agglomerate formed earlier in the step, and no contact is missed however
+    far the spheres move per step, provided the neighbourSource lists every
+    sphere that can come within reach.
+
+    Positions are kept in frames: a neighbour (index, shift) of sphere a is
+    seen from a at x_index + shift (a periodic image for a shift across a
+    cyclic patch). An agglomerate lives in the frame of its first parent;
+    references to a parent are redirected to it, so neighbour lists made at
+    the start of the step stay valid.
+
+    Walls are planes of wall faces: a sphere hits a wall face when its
+    surface (not its centre) reaches the face's plane at a point within the
+    face polygon, widened by the sphere's radius; it rebounds smoothly with
+    restitution 1, keeping its spin (Kosinski & Hoffmann, Section 7).
+
+    Pairs that overlap when found are collided at once if approaching, and
+    left to separate otherwise; likewise a sphere overlapping a wall. No
+    sphere collides more than maxCollisionsPerSphere times in a step: the
+    cap bounds the cost of an inelastic collapse and is counted.
+
+SourceFiles
+    stepCollisions.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef stepCollisions_H
+#define stepCollisions_H
+
+#include "cohesiveHardSphereLaw.H"
+#include "DynamicList.H"
+#include "pointField.H"
+#include "Tuple2.H"
+
+#include <queue>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class stepCollisions Declaration
+\*---------------------------------------------------------------------------*/
+
+class stepCollisions
+{
+public:
+
+    // Public data types
+
+        typedef cohesiveHardSphereLaw::sphere sphere;
+
+        //- A potential partner, seen at the partner's position plus shift
+        struct neighbour
+        {
+            label index;
+            vector shift;
+        };
+
+        //- A wall face: its plane and polygon
+        struct wallFace
+        {
+            point centre;
+
+            //- Unit normal, pointing out of the domain
+            vector normal;
+
+            pointField points;
+        };
+
+        //- Who may touch whom: supplied by the cloud (or a test)
+        class neighbourSource
+        {
+        public:
+
+            virtual ~neighbourSource() = default;
+
+            //- Spheres that sphere i (of those given at the start) may touch
+            //  within the step
+            virtual void neighbours
+            (
+                const label i,
+                DynamicList<neighbour>& nbrs
+            ) const = 0;
+
+            //- Wall faces (indices into walls()) sphere i may touch
+            virtual void wallFaces
+            (
+                const label i,
+                DynamicList<label>& faces
+            ) const = 0;
+
+            //- All wall faces
+            virtual const List<wallFace>& walls() const = 0;
+        };
+
+        //- Counts of one step
+        struct counts
+        {
+            label collisions = 0;
+            label bounces = 0;
+            label agglomerations = 0;
+            label repeats = 0;
+            label wallCollisions = 0;
+
+            //- Collisions of pairs that overlapped when found
+            label overlapping = 0;
+
+            //- Contacts skipped because a sphere reached the cap
+            label capped = 0;
+        };
+
+
+    // Static data
+
+        //- Cap on the collisions of one sphere in one step
+        static const label maxCollisionsPerSphere = 1000;
+
+
+private:
+
+    // Private data types
+
+        struct event
+        {
+            scalar time;
+            label a;
+            label b;                // -1 for a wall
+            label wall;
+            vector shift;
+            label versionA;
+            label versionB;
+
+            //- Earliest first; ties by index, for reproducibility
+            bool operator>(const event& other) const
+            {
+                if (time != other.time) return time > other.time;
+                if (a != other.a) return a > other.a;
+                return b > other.b;
+            }
+        };
+
+
+    // Private data
+
+        const cohesiveHardSphereLaw& law_;
+
+        const neighbourSource& source_;
+
+        //- Step length [s]
+        const scalar deltaT_;
+
+        //- Number of spheres given at the start
+        const label nStart_;
+
+        //- States; position x at time tLast_
+        DynamicList<sphere> spheres_;
+        DynamicList<scalar> tLast_;
+        DynamicList<label> version_;
+        DynamicList<label> nCollided_;
+
+        //- Agglomerate that replaced a sphere (-1: alive), and where it is
+        //  seen from the sphere's frame: x_successor + successorShift
+        DynamicList<label> successor_;
+        DynamicList<vector> successorShift_;
+
+        //- Parents of spheres made in the step (-1 for given ones)
+        DynamicList<labelPair> parents_;
+
+        //- Shift of the second parent in the first parent's frame
+        DynamicList<vector> parentShift_;
+
+        //- The given sphere whose frame and walls a sphere uses
+        DynamicList<label> host_;
+
+        //- The last partner and time of each sphere (no re-collision of a
+        //  pair the law left approaching, as with agglomeration off)
+        DynamicList<label> lastPartner_;
+        DynamicList<scalar> lastTime_;
+
+        std::priority_queue<event, std::vector<event>, std::greater<event>>
+            queue_;
+
+        counts counts_;
+
+
+    // Private Member Functions
+
+        //- Position of sphere i at time t
+        point positionAt(const label i, const scalar t) const;
+
+        //- Follow successors to the live sphere, adding their shifts
+        void resolve(label& i, vector& shift) const;
+
+        //- The live neighbours of sphere i (given or made in the step)
+        void neighboursOf(const label i, DynamicList<neighbour>& nbrs) const;
+
+        //- Queue the next contact of i with b seen at x_b + shift, from t
+        void queuePair
+        (
+            const label i,
+            const label b,
+            const vector& shift,
+            const scalar t
+        );
+
+        //- Queue the next contacts of sphere i, from time t
+        void queueAll(const label i, const scalar t);
+
+        //- Queue the next wall contact of sphere i with wall w, from t
+        void queueWall(const label i, const label w, const scalar t);
+
+        void collidePair(const event& ev);
+
+        void collideWall(const event& ev);
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the spheres at the start of the step
+        stepCollisions
+        (
+            const cohesiveHardSphereLaw& law,
+            const neighbourSource& source,
+            const scalar deltaT,
+            const UList<sphere>& start
+        );
+
+
+    // Static Member Functions
+
+        //- Time at which spheres at separation d (centre 1 to centre 2)
+        //  with relative velocity w = U2 - U1 come to centre distance sigma
+        //  while approaching; 0 if they overlap and approach, -1 if never.
+        static scalar contactTime
+        (
+            const vector& d,
+            const vector& w,
+            const scalar sigma
+        );
+
+        //- Time at which a sphere of radius r whose centre is at signed
+        //  height h over a wall plane (negative inside the domain) and moves
+        //  at un along the outward normal touches it; 0 if it overlaps and
+        //  approaches, -1 if never.
+        static scalar wallContactTime
+        (
+            const scalar h,
+            const scalar un,
+            const scalar r
+        );
+
+        //- Whether point p of a face's plane lies within the face, widened
+        //  by tol
+        static bool withinFace(const point& p, const wallFace& w, const scalar tol);
+
+
+    // Member Functions
+
+        //- Process every contact of the step
+        void run();
+
+        //- Number of spheres: given ones first, then those made in the step
+        label size() const
+        {
+            return spheres_.size();
+        }
+
+        //- Sphere i at the end of the step (position in its frame)
+        sphere final(const label i) const;
+
+        //- Whether sphere i exists at the end of the step
+        bool alive(const label i) const
+        {
+            return successor_[i] < 0;
+        }
+
+        //- Whether sphere i collided in the step
+        bool changed(const label i) const
+        {
+            return version_[i] > 0;
+        }
+
+        //- The given sphere whose frame sphere i uses
+        label host(const label i) const
+        {
+            return host_[i];
+        }
+
+        //- The parents of a sphere made in the step
+        const labelPair& parents(const label i) const
+        {
+            return parents_[i];
+        }
+
+        const counts& stepCounts() const
+        {
+            return counts_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
