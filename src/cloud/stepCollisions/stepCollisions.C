@@ -316,16 +316,20 @@ void Foam::stepCollisions::collidePair(const event& ev)
     {
         ++counts_.agglomerations;
 
+        // Copies first: append may move the lists' storage
         const label k = spheres_.size();
+        const label host = host_[a];
+        const label nCollided = max(nCollided_[a], nCollided_[b]) + 1;
+
         spheres_.append(result.agglomerate);
         tLast_.append(t);
         version_.append(1);
-        nCollided_.append(max(nCollided_[a], nCollided_[b]) + 1);
+        nCollided_.append(nCollided);
         successor_.append(-1);
         successorShift_.append(Zero);
         parents_.append(labelPair(a, b));
         parentShift_.append(ev.shift);
-        host_.append(host_[a]);
+        host_.append(host);
         lastPartner_.append(-1);
         lastTime_.append(-1);
 

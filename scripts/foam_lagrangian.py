@@ -1,0 +1,328 @@
+"""Read the Lagrangian (cloud) output of an OpenFOAM v1912 case, numpy only.
+
+OpenFOAM v1912 writes a cloud's geometry as barycentric ``coordinates``
+("(a b c d) celli tetFacei tetPti", relative to a tetrahedron of the mesh),
+which cannot be turned into Cartesian positions without the mesh's tet
+decomposition. With the InfoSwitch ``writeLagrangianPositions 1`` (on by
+default in Debian's etc/controlDict, and set explicitly in this project's
+cases) it also writes the pre-v1706 ``positions`` file, "(x y z) celli" in
+global Cartesian coordinates: that is what this module reads.
+
+Only ASCII files are read (``writeFormat ascii;``), plain or gzipped
+(``writeCompression on;``); a decomposed case must be reconstructed first.
+
+    import foam_lagrangian as fl
+    for t in fl.cloud_times("tutorials/twoParticleCollision/classic"):
+        c = fl.read_cloud("tutorials/twoParticleCollision/classic", t)
+        print(t, c["n"], c["positions"], c["U"], c["origId"])
+"""
+
+import gzip
+import math
+import os
+import re
+
+import numpy as np
+
+__all__ = [
+    "FoamFileError",
+    "read_foam_list",
+    "read_positions",
+    "read_cloud",
+    "cloud_times",
+    "time_value",
+    "angular_velocity",
+    "FIELDS",
+]
+
+# The fields read_cloud reads: file name -> (key in the result, components,
+# dtype). origProc is written as "origProcId".
+FIELDS = {
+    "U": ("U", 3, float),
+    "d": ("d", 1, float),
+    "rho": ("rho", 1, float),
+    "nParticle": ("nParticle", 1, float),
+    "origId": ("origId", 1, int),
+    "origProcId": ("origProc", 1, int),
+    "angularMomentum": ("angularMomentum", 3, float),
+    "typeId": ("typeId", 1, int),
+}
+
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
+_HEADER = re.compile(r"\bFoamFile\s*\{(.*?)\}", re.S)
+_ENTRY = re.compile(r"(\w+)\s+([^;]*);")
+
+
+class FoamFileError(ValueError):
+    """A file that is missing, binary, or not an OpenFOAM list this module reads."""
+
+
+def _open_text(path):
+    """Return the text of ``path``, or of ``path.gz`` when only that exists."""
+    if os.path.isfile(path):
+        with open(path, "rb") as fh:
+            raw = fh.read()
+    elif os.path.isfile(path + ".gz"):
+        with gzip.open(path + ".gz", "rb") as fh:
+            raw = fh.read()
+    else:
+        raise FoamFileError("no such file: %s" % path)
+    try:
+        return raw.decode("ascii")
+    except UnicodeDecodeError:
+        raise FoamFileError(
+            "%s is not ASCII (binary format?): set writeFormat ascii in "
+            "system/controlDict" % path
+        )
+
+
+def _split_header(path):
+    """Return (FoamFile header as a dict of strings, body text) of ``path``.
+
+    Comments are removed first; a file without a FoamFile block has an empty
+    header. A binary-format header raises FoamFileError.
+    """
+    text = _COMMENTS.sub(" ", _open_text(path))
+    header = {}
+    m = _HEADER.search(text)
+    if m:
+        for key, value in _ENTRY.findall(m.group(1)):
+            header[key] = value.strip().strip('"')
+        text = text[m.end():]
+    if header.get("format", "ascii") != "ascii":
+        raise FoamFileError(
+            "%s is in %s format: only ascii is read (writeFormat ascii in "
+            "system/controlDict)" % (path, header.get("format"))
+        )
+    return header, text
+
+
+def _parse_list(body, width, path):
+    """Parse an OpenFOAM list body into an (n, width) float array.
+
+    Accepts "N(...)", "N{value}" (uniform list), "(...)" without a count and
+    "0()"; each item is ``width`` numbers, themselves optionally parenthesised
+    ("(x y z)", "(x y z) celli"). Raises FoamFileError on anything else.
+    """
+    s = body.strip()
+    m = re.match(r"(\d+)\s*", s)
+    count = None
+    if m:
+        count = int(m.group(1))
+        s = s[m.end():]
+    if s.startswith("{"):
+        if count is None:
+            raise FoamFileError("%s: uniform list '{...}' without a count" % path)
+        end = s.find("}")
+        if end < 0:
+            raise FoamFileError("%s: unterminated uniform list" % path)
+        item = _numbers(s[1:end], path)
+        if item.size != width:
+            raise FoamFileError(
+                "%s: uniform value has %d numbers, expected %d"
+                % (path, item.size, width)
+            )
+        return np.tile(item, (count, 1))
+    if not s.startswith("("):
+        raise FoamFileError("%s: expected '(' or '{' to open the list" % path)
+    end = s.rfind(")")
+    if end < 0:
+        raise FoamFileError("%s: unterminated list" % path)
+    values = _numbers(s[1:end], path)
+    if values.size % width:
+        raise FoamFileError(
+            "%s: %d numbers do not make items of %d" % (path, values.size, width)
+        )
+    values = values.reshape(-1, width)
+    if count is not None and len(values) != count:
+        raise FoamFileError(
+            "%s: header count %d but %d items" % (path, count, len(values))
+        )
+    return values
+
+
+def _numbers(text, path):
+    """All numbers of ``text`` (parentheses ignored) as a float array."""
+    words = text.replace("(", " ").replace(")", " ").split()
+    try:
+        return np.array(words, dtype=float)
+    except ValueError:
+        raise FoamFileError("%s: not a list of numbers" % path)
+
+
+def read_foam_list(path, width=None):
+    """Read an ASCII OpenFOAM field list file (IOField) into a numpy array.
+
+    ``width`` is the number of components per item; by default it comes from
+    the header's class (labelField, scalarField: 1; vectorField: 3;
+    symmTensorField: 6; tensorField: 9). Returns shape (n,) for width 1,
+    (n, width) otherwise; labelField gives int64. Handles the FoamFile
+    header, comments, "N(...)", uniform "N{v}" and empty "0()".
+    """
+    header, body = _split_header(path)
+    cls = header.get("class", "")
+    widths = {
+        "labelField": 1,
+        "scalarField": 1,
+        "vectorField": 3,
+        "sphericalTensorField": 1,
+        "symmTensorField": 6,
+        "tensorField": 9,
+    }
+    if width is None:
+        if cls not in widths:
+            raise FoamFileError(
+                "%s: class '%s' is not a plain field: give width" % (path, cls)
+            )
+        width = widths[cls]
+    values = _parse_list(body, width, path)
+    if cls == "labelField":
+        values = np.rint(values).astype(np.int64)
+    return values[:, 0] if width == 1 else values
+
+
+def read_positions(path):
+    """Read a cloud ``positions`` file ("(x y z) celli" per parcel).
+
+    Returns (positions, cells): a float (n, 3) array of global Cartesian
+    positions and an int64 (n,) array of cell labels (-1 where a hand-written
+    initial file leaves the cell for OpenFOAM to find).
+    """
+    header, body = _split_header(path)
+    values = _parse_list(body, 4, path)
+    return values[:, :3].copy(), np.rint(values[:, 3]).astype(np.int64)
+
+
+def time_value(name):
+    """The time of a time directory name as a float (ValueError if not a time)."""
+    value = float(name)
+    if not math.isfinite(value):
+        raise ValueError("not a time: %r" % name)
+    return value
+
+
+def _is_time(name):
+    """True when ``name`` reads as a finite number (a time directory)."""
+    try:
+        time_value(name)
+    except ValueError:
+        return False
+    return True
+
+
+def cloud_times(case, cloud="kinematicCloud"):
+    """Time directory names of ``case`` holding data of ``cloud``, sorted by time.
+
+    A time counts when <time>/lagrangian/<cloud>/ has a ``positions`` or a
+    ``coordinates`` file (plain or .gz). Times at which the cloud was empty
+    (OpenFOAM then writes no cloud files) are not listed. Returns [] for a
+    case without cloud output; raises FoamFileError if ``case`` is not a
+    directory.
+    """
+    if not os.path.isdir(case):
+        raise FoamFileError("no such case directory: %s" % case)
+    names = []
+    for name in os.listdir(case):
+        if not _is_time(name):
+            continue
+        d = os.path.join(case, name, "lagrangian", cloud)
+        if any(
+            os.path.isfile(os.path.join(d, f + ext))
+            for f in ("positions", "coordinates")
+            for ext in ("", ".gz")
+        ):
+            names.append(name)
+    return sorted(names, key=time_value)
+
+
+def _empty(cloud, time):
+    """The result of read_cloud for a time without parcels."""
+    out = {
+        "time": time_value(time),
+        "timeName": time,
+        "cloud": cloud,
+        "n": 0,
+        "positions": np.zeros((0, 3)),
+        "cell": np.zeros(0, dtype=np.int64),
+    }
+    for key, width, dtype in FIELDS.values():
+        if key == "typeId":
+            continue
+        shape = (0, width) if width > 1 else (0,)
+        out[key] = np.zeros(shape, dtype=np.int64 if dtype is int else float)
+    return out
+
+
+def read_cloud(case, time, cloud="kinematicCloud"):
+    """Read the parcels of ``cloud`` at ``time`` of ``case`` in global coordinates.
+
+    ``time`` is a time directory name (str) or a number matched against the
+    case's time names. Returns a dict:
+
+    - ``time`` (float), ``timeName``, ``cloud``, ``n`` (number of parcels);
+    - ``positions``: (n, 3) global Cartesian positions [m], from the
+      ``positions`` file; ``cell``: (n,) cell labels;
+    - ``U`` (n, 3) [m/s], ``d`` (n,) [m], ``rho`` (n,) [kg/m3], ``nParticle``
+      (n,), ``origId`` (n,), ``origProc`` (n,) (file origProcId),
+      ``angularMomentum`` (n, 3) [kg m2/s] (CollidingParcel), and ``typeId``
+      (n,) when the file exists. A field file that is absent is left out,
+      except that a time with no cloud folder, or with zero parcels, gives
+      n = 0 and empty arrays of the right shapes.
+
+    Parcels are in file order; identify them by (origProc, origId). Raises
+    FoamFileError when the cloud has only barycentric ``coordinates`` (set
+    the InfoSwitch writeLagrangianPositions 1 in system/controlDict), for a
+    binary file, or for a field whose length differs from the positions'.
+    """
+    if not isinstance(time, str):
+        wanted = float(time)
+        names = [n for n in os.listdir(case) if _is_time(n)] if os.path.isdir(case) else []
+        match = [n for n in names if abs(time_value(n) - wanted) <= 1e-12 * max(1.0, abs(wanted))]
+        if not match:
+            raise FoamFileError("%s has no time directory %r" % (case, time))
+        time = match[0]
+    if not os.path.isdir(os.path.join(case, time)):
+        raise FoamFileError("%s has no time directory %r" % (case, time))
+    cdir = os.path.join(case, time, "lagrangian", cloud)
+    ppath = os.path.join(cdir, "positions")
+    if not (os.path.isfile(ppath) or os.path.isfile(ppath + ".gz")):
+        cpath = os.path.join(cdir, "coordinates")
+        if os.path.isfile(cpath) or os.path.isfile(cpath + ".gz"):
+            raise FoamFileError(
+                "%s has barycentric 'coordinates' but no 'positions': add\n"
+                "    InfoSwitches { writeLagrangianPositions 1; }\n"
+                "to system/controlDict and rerun" % cdir
+            )
+        return _empty(cloud, time)
+    positions, cells = read_positions(ppath)
+    out = _empty(cloud, time)
+    if len(positions) == 0:
+        return out
+    out.update(n=len(positions), positions=positions, cell=cells)
+    for fname, (key, width, dtype) in FIELDS.items():
+        fpath = os.path.join(cdir, fname)
+        if not (os.path.isfile(fpath) or os.path.isfile(fpath + ".gz")):
+            out.pop(key, None)
+            continue
+        values = read_foam_list(fpath, width)
+        if dtype is int:
+            values = np.rint(values).astype(np.int64)
+        if len(values) != len(positions):
+            raise FoamFileError(
+                "%s has %d values for %d parcels" % (fpath, len(values), len(positions))
+            )
+        out[key] = values
+    return out
+
+
+def angular_velocity(c):
+    """Spin omega [rad/s], (n, 3), of the parcels of a read_cloud result.
+
+    omega = angularMomentum / I with the solid sphere's I = m d^2 / 10,
+    m = rho pi d^3 / 6 (angularMomentum is per particle in OpenFOAM's
+    CollidingParcel).
+    """
+    d = c["d"]
+    m = c["rho"] * math.pi * d ** 3 / 6.0
+    inertia = 0.1 * m * d ** 2
+    return c["angularMomentum"] / inertia[:, None]

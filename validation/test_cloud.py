@@ -1,0 +1,319 @@
+"""collisionModel cohesiveHardSphere in OpenFOAM's cloud, case by case:
+the two-particle tutorial against the calculator, a periodic hard-disk gas
+against kinetic theory, agglomeration's bookkeeping, restarts, and the cases
+the model refuses.
+
+Tolerances: the tutorial's velocities and spins come from the same law in
+double precision, so they agree with the calculator to 1e-9 relative (and
+in fact to ~1e-13). The gas statistics are Poisson counts: a measured rate
+is checked to 3/sqrt(collisions) plus 3% for Henderson's approximation of
+chi; Haff's law to 10% (its homogeneous cooling ignores the Sonine
+correction and the slow clustering of a finite box).
+"""
+import copy
+import glob
+import math
+import os
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import cohesive_collide as cc
+import foam_lagrangian as fl
+import hard_disk_gas as hdg
+import kinetic_theory as kt
+
+TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
+S45 = math.sqrt(0.5)
+D = 10e-6
+
+
+def counters(case, cloud="kinematicCloud"):
+    """collisions.dat of every start time of a case, in time order: columns
+    time, collisions, bounces, agglomerations, repeats, wallCollisions,
+    parcels."""
+    files = glob.glob(os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere",
+                                   "*", "collisions.dat"))
+    assert files, "no collisions.dat in " + case
+    files.sort(key=lambda f: float(os.path.basename(os.path.dirname(f))))
+    return np.vstack([np.loadtxt(f, ndmin=2) for f in files])
+
+
+def set_entry(path, key, value):
+    with open(path) as fh:
+        text = fh.read()
+    text, count = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % key, r"\g<1>%s;" % value, text)
+    assert count == 1, (path, key)
+    with open(path, "w") as fh:
+        fh.write(text)
+
+
+def spheres_of(cloud):
+    """(origId order) U, omega of the parcels of a read cloud."""
+    order = np.argsort(cloud["origId"])
+    return cloud["U"][order], fl.angular_velocity(cloud)[order], cloud["positions"][order]
+
+
+# --------------------------------------------------------- two particles
+
+@pytest.fixture(scope="module")
+def fig4_cases(tmp_path_factory):
+    top = tmp_path_factory.mktemp("fig4") / "twoParticleCollision"
+    shutil.copytree(TUTORIAL, top)
+    subprocess.run(["./Allclean"], cwd=top, check=True, capture_output=True)
+    subprocess.run(["./Allrun"], cwd=top, check=True, capture_output=True)
+    return top
+
+
+def fig4_calculator(cohesion):
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs["cohesion"] = cohesion
+    p = cc.pair_at_contact(15e-6, 10e-6, (S45, S45, 0), (0.07, 0, 0), (-0.035, 0, 0))
+    (r,) = cc.run(coeffs, [p])
+    return r
+
+
+@pytest.mark.parametrize("case,cohesion", [("classic", "none"), ("cohesive", "hamakerContact"),
+                                           ("cyclic", "none")])
+def test_two_particle_case_matches_calculator(fig4_cases, case, cohesion):
+    directory = str(fig4_cases / case)
+    expected = fig4_calculator(cohesion)
+    before = fl.read_cloud(directory, "0.001")
+    after = fl.read_cloud(directory, "0.0011")
+    last = fl.read_cloud(directory, "0.002")
+    U, omega, _ = spheres_of(after)
+    for i, key in enumerate(("1", "2")):
+        np.testing.assert_allclose(U[i], expected["U" + key], rtol=1e-9, atol=1e-9 * 0.07)
+        np.testing.assert_allclose(omega[i], expected["omega" + key], rtol=1e-9,
+                                   atol=1e-9 * np.abs(expected["omega2"]).max())
+    # Contact solved within the step (t_c = 1.005 ms): the particles leave
+    # the contact point on straight lines with their new velocities
+    U0, _, x0 = spheres_of(before)
+    _, _, x2 = spheres_of(last)
+    t_c = 1.005e-3
+    for i in range(2):
+        at_contact = x0[i] + U0[i] * (t_c - 1e-3)
+        expected_end = at_contact + U[i] * (2e-3 - t_c)
+        if case == "cyclic":   # may have crossed the 1 mm periodic length
+            shift = np.round((x2[i] - expected_end)[0] / 1e-3) * 1e-3
+            expected_end[0] += shift
+        np.testing.assert_allclose(x2[i], expected_end, rtol=0, atol=1e-12)
+    dat = counters(directory)
+    assert dat[-1, 1] == 1 and dat[-1, 2] == 1 and dat[-1, 3] == 0 and dat[-1, 6] == 2
+
+
+def test_cyclic_pair_collides_as_the_direct_pair(fig4_cases):
+    direct = spheres_of(fl.read_cloud(str(fig4_cases / "classic"), "0.0011"))
+    cyclic = spheres_of(fl.read_cloud(str(fig4_cases / "cyclic"), "0.0011"))
+    np.testing.assert_allclose(cyclic[0], direct[0], rtol=1e-9, atol=1e-11)
+    np.testing.assert_allclose(cyclic[1], direct[1], rtol=1e-9, atol=1e-6)
+
+
+# ----------------------------------------------------- periodic disk gas
+
+def elastic_coeffs(e=1.0):
+    c = copy.deepcopy(cc.PAPER_COEFFS)
+    c.update(e=e, f=0.0, cohesion="none")
+    return c
+
+
+def gas_run(directory, coeffs, n=400, phi=0.2, u=0.05, dt_over=0.2, t_over=40, seed=1,
+            writes=4, **kw):
+    """A gas of n disks of 10 um, steps of dt_over d/u to t_over d/u."""
+    dt = dt_over * D / u
+    steps = int(round(t_over / dt_over))
+    gas = hdg.make_case(str(directory), n=n, phi=phi, u_scale=u, seed=seed, coeffs=coeffs,
+                        delta_t=dt, end_time=steps * dt,
+                        write_interval=max(1, steps // writes), **kw)
+    hdg.run_case(gas["directory"])
+    return gas
+
+
+def collision_frequency(gas):
+    dat = counters(gas["directory"])
+    t, collisions = dat[-1, 0], dat[-1, 1]
+    return 2 * collisions / (gas["n"] * t), collisions
+
+
+def min_distance_over_sigma(positions, L):
+    d = positions[:, None, :2] - positions[None, :, :2]
+    d -= L * np.round(d / L)
+    r = np.sqrt((d**2).sum(-1))
+    np.fill_diagonal(r, np.inf)
+    return r.min() / D
+
+
+@pytest.mark.parametrize("phi", [0.1, 0.3])
+def test_hard_disk_gas_collision_frequency_is_enskogs(tmp_path, phi):
+    gas = gas_run(tmp_path / "gas", elastic_coeffs(), phi=phi, t_over=60 if phi < 0.2 else 30)
+    m = gas["mass"]
+    T = m * 0.05**2   # exact: the initial velocities are scaled to it, e = 1
+    omega = kt.enskog_collision_frequency(gas["n"] / gas["L"] ** 2, D, T, m, phi)
+    measured, collisions = collision_frequency(gas)
+    assert collisions > 4000
+    assert measured == pytest.approx(omega, rel=3 / math.sqrt(collisions) + 0.03)
+    # Elastic, frictionless: kinetic energy constant; no pair left overlapping
+    for name in fl.cloud_times(gas["directory"]):
+        cloud = fl.read_cloud(gas["directory"], name)
+        energy = 0.5 * m * (cloud["U"] ** 2).sum()
+        assert energy == pytest.approx(gas["n"] * m * 0.05**2, rel=1e-12)
+        assert min_distance_over_sigma(cloud["positions"], gas["L"]) > 1 - 1e-9
+        assert len(cloud["d"]) == gas["n"]
+
+
+def test_hard_disk_gas_cools_by_haffs_law(tmp_path):
+    e, phi, n, u = 0.9, 0.1, 1000, 0.05
+    L = hdg.box_side(n, D, phi)
+    m = 2200 * math.pi * D**3 / 6
+    T0 = m * u**2
+    omega0 = kt.enskog_collision_frequency(n / L**2, D, T0, m, phi)
+    tau = 4 / ((1 - e**2) * omega0)
+    gas = gas_run(tmp_path / "haff", elastic_coeffs(e), n=n, phi=phi, seed=2, dt_over=0.1,
+                  t_over=3 * tau * u / D, writes=10)
+    checked = 0
+    for name in fl.cloud_times(gas["directory"])[1:]:
+        cloud = fl.read_cloud(gas["directory"], name)
+        T = 0.5 * m * (cloud["U"][:, :2] ** 2).sum(1).mean()
+        t = fl.time_value(name)
+        assert T == pytest.approx(kt.haff_temperature(t, T0, e, omega0), rel=0.10)
+        checked += 1
+    assert checked >= 8 and T < 0.2 * T0
+
+
+def test_collision_count_independent_of_time_step(tmp_path):
+    """From 0.02 to 5 d/u per step (several diameters of relative
+    displacement): the same initial gas gives the same count within
+    statistics."""
+    counts = {}
+    for dt_over in (0.02, 0.5, 2.0, 5.0):
+        gas = gas_run(tmp_path / ("dt%g" % dt_over), elastic_coeffs(), phi=0.3,
+                      dt_over=dt_over, t_over=40, writes=1)
+        counts[dt_over] = collision_frequency(gas)[1]
+    reference = counts[0.02]
+    assert reference > 15000
+    for dt_over, c in counts.items():
+        assert c == pytest.approx(reference, rel=3 * math.sqrt(2 / reference)), counts
+
+
+# ----------------------------------------------------------- agglomeration
+
+def agglomerating_gas(directory, end_steps=100):
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    u = 0.03
+    dt = 0.2 * D / u
+    return hdg.make_case(str(directory), n=400, phi=0.25, u_scale=u, seed=3, coeffs=coeffs,
+                         delta_t=dt, end_time=end_steps * dt, write_interval=25,
+                         omega_scale=1000)
+
+
+def test_agglomeration_conserves_mass_and_counts_parcels(tmp_path):
+    gas = agglomerating_gas(tmp_path / "agg")
+    hdg.run_case(gas["directory"])
+    dat = counters(gas["directory"])
+    assert np.all(np.diff(dat[:, 1:6], axis=0) >= 0)
+    assert np.all(dat[:, 3] <= dat[:, 1])
+    assert dat[-1, 3] > 100                       # it does agglomerate
+    m0 = gas["n"] * gas["mass"]
+    L = gas["L"]
+    for name in fl.cloud_times(gas["directory"]):
+        cloud = fl.read_cloud(gas["directory"], name)
+        t = fl.time_value(name)
+        row = dat[np.argmin(np.abs(dat[:, 0] - t))] if t > 0 else [0, 0, 0, 0, 0, 0, gas["n"]]
+        mass = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
+        assert mass == pytest.approx(m0, rel=1e-12)
+        assert len(cloud["d"]) == gas["n"] - row[3] == row[6]
+        assert np.all(cloud["nParticle"] == 1)
+        x = cloud["positions"]
+        assert np.all((x[:, :2] >= 0) & (x[:, :2] <= L))
+
+
+def test_restart_continues_the_same_counts(tmp_path):
+    full = agglomerating_gas(tmp_path / "full")
+    hdg.run_case(full["directory"])
+    split = agglomerating_gas(tmp_path / "split")
+    control = os.path.join(split["directory"], "system", "controlDict")
+    set_entry(control, "endTime", repr(50 * split["deltaT"]))
+    hdg.run_case(split["directory"])
+    set_entry(control, "endTime", repr(100 * split["deltaT"]))
+    set_entry(control, "startFrom", "latestTime")
+    subprocess.run(["icoUncoupledKinematicParcelFoam", "-case", split["directory"]],
+                   check=True, capture_output=True)
+    a, b = counters(full["directory"]), counters(split["directory"])
+    assert a.shape == b.shape
+    np.testing.assert_array_equal(a[:, 1:], b[:, 1:])
+    assert a[-1, 3] > 100
+
+
+# ------------------------------------------------------------ refusals
+
+def failing_run(directory, *command):
+    proc = subprocess.run(list(command), cwd=directory, capture_output=True, text=True)
+    assert proc.returncode != 0
+    return " ".join((proc.stdout + proc.stderr).split())
+
+
+def test_parcels_of_several_particles_are_refused(tmp_path):
+    gas = hdg.make_case(str(tmp_path / "np"), n=20, phi=0.1, coeffs=elastic_coeffs(), seed=4)
+    path = os.path.join(gas["directory"], "0", "lagrangian", "kinematicCloud", "nParticle")
+    with open(path) as fh:
+        text = fh.read()
+    with open(path, "w") as fh:
+        fh.write(text.replace("\n1\n", "\n2\n", 1))
+    subprocess.run(["blockMesh"], cwd=gas["directory"], check=True, capture_output=True)
+    msg = failing_run(gas["directory"], "icoUncoupledKinematicParcelFoam")
+    assert "nParticle = 2" in msg and "one particle" in msg
+
+
+def test_steady_cloud_is_refused(tmp_path):
+    gas = hdg.make_case(str(tmp_path / "steady"), n=20, phi=0.1, coeffs=elastic_coeffs(), seed=4)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "transient", "no; calcFrequency 1; maxTrackTime 1e-3")
+    subprocess.run(["blockMesh"], cwd=gas["directory"], check=True, capture_output=True)
+    msg = failing_run(gas["directory"], "icoUncoupledKinematicParcelFoam")
+    assert "needs a transient cloud" in msg
+
+
+def test_decomposed_run_is_refused(tmp_path):
+    gas = hdg.make_case(str(tmp_path / "par"), n=20, phi=0.1, coeffs=elastic_coeffs(), seed=4)
+    with open(os.path.join(gas["directory"], "system", "decomposeParDict"), "w") as fh:
+        fh.write("FoamFile { version 2.0; format ascii; class dictionary;"
+                 " object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\n"
+                 "coeffs { n (2 1 1); }\n")
+    subprocess.run(["blockMesh"], cwd=gas["directory"], check=True, capture_output=True)
+    subprocess.run(["decomposePar"], cwd=gas["directory"], check=True, capture_output=True)
+    msg = failing_run(gas["directory"], "mpirun", "-np", "2", "icoUncoupledKinematicParcelFoam",
+                      "-parallel")
+    assert "does not run in parallel yet" in msg
+
+
+# ------------------------------------------------------------------ walls
+
+def test_wall_is_touched_by_the_surface(tmp_path):
+    """Particle 1 of the Fig. 4 box sent at the bottom wall (y = 0): it
+    rebounds smoothly with restitution 1 when its surface touches, its
+    centre one radius from the wall."""
+    case = tmp_path / "wall"
+    shutil.copytree(os.path.join(TUTORIAL, "classic"), case)
+    props = case / "constant" / "kinematicCloudProperties"
+    text = props.read_text()
+    text = text.replace("U0              (0.07 0 0);", "U0              (0.1 -0.3 0);")
+    text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
+    props.write_text(text)
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    subprocess.run(["./Allrun"], cwd=case, check=True, capture_output=True)
+    first = spheres_of(fl.read_cloud(str(case), "0.0001"))
+    last = spheres_of(fl.read_cloud(str(case), "0.002"))
+    r = 7.5e-6
+    x1 = first[2][0]
+    t_wall = 1e-4 + (x1[1] - r) / 0.3
+    assert 1e-4 < t_wall < 2e-3
+    expected = np.array([x1[0] + 0.1 * (2e-3 - 1e-4), r + 0.3 * (2e-3 - t_wall), x1[2]])
+    np.testing.assert_allclose(last[2][0], expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(last[0][0], [0.1, 0.3, 0], rtol=1e-14, atol=1e-15)
+    np.testing.assert_array_equal(last[1][0], [0, 0, 0])
+    dat = counters(str(case))
+    assert dat[-1, 5] == 1 and dat[-1, 1] == 0
