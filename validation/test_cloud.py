@@ -317,3 +317,79 @@ def test_wall_is_touched_by_the_surface(tmp_path):
     np.testing.assert_array_equal(last[1][0], [0, 0, 0])
     dat = counters(str(case))
     assert dat[-1, 5] == 1 and dat[-1, 1] == 0
+
+
+# ------------------------------------------- randomNonOverlappingInjection
+
+def injection_case(directory, source="classic", n=2000, seed=1, velocity="zero",
+                   fluid=None, end_steps=1):
+    """A Fig. 4 box (walls all round, or cyclic in x) filled by
+    randomNonOverlappingInjection; returns the cloud after end_steps."""
+    case = directory / source
+    shutil.copytree(os.path.join(TUTORIAL, source), case)
+    props = case / "constant" / "kinematicCloudProperties"
+    text = props.read_text()
+    a, b = text.index("    injectionModels"), text.index("    dispersionModel")
+    injection = {
+        "type": "randomNonOverlappingInjection", "SOI": "0", "massTotal": "0",
+        "parcelBasisType": "fixed", "nParticle": "1", "nParticles": str(n),
+        "seed": str(seed), "velocity": velocity, "minGap": "0",
+        "sizeDistribution": {"type": "fixedValue",
+                             "fixedValueDistribution": {"value": "10e-6"}},
+    }
+    text = text[:a] + cc.foam_dict({"injectionModels": {"particles": injection}}, "    ") \
+        + "\n\n" + text[b:]
+    props.write_text(text)
+    control = case / "system" / "controlDict"
+    set_entry(str(control), "endTime", repr(end_steps * 1e-5))
+    set_entry(str(control), "writeInterval", "1")
+    if fluid is not None:
+        u = case / "0.orig" / "U"
+        u.write_text(re.sub(r"internalField\s+uniform\s+\([^)]*\);",
+                            "internalField uniform (%g %g %g);" % tuple(fluid), u.read_text()))
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    log = (case / "log.icoUncoupledKinematicParcelFoam").read_text()
+    return case, log
+
+
+def test_random_injection_places_exactly_n_apart_and_clear_of_walls(tmp_path):
+    case, log = injection_case(tmp_path / "a", n=2000)
+    cloud = fl.read_cloud(str(case), "1e-05")
+    x = cloud["positions"]
+    assert len(x) == 2000 and np.all(cloud["nParticle"] == 1)
+    gap = np.sqrt(((x[:, None, :2] - x[None, :, :2]) ** 2).sum(-1))
+    np.fill_diagonal(gap, np.inf)
+    assert gap.min() >= D * (1 - 1e-12)
+    # The box is 1 mm x 0.6 mm with walls: centres one radius clear of them
+    r = D / 2
+    assert x[:, 0].min() >= r and x[:, 0].max() <= 1e-3 - r
+    assert x[:, 1].min() >= r and x[:, 1].max() <= 0.6e-3 - r
+    # 2000 particles fill the box: about 26% of its area, spread over it
+    assert np.histogram(x[:, 0], bins=4, range=(0, 1e-3))[0].min() > 400
+    # Reproducible from the seed, and the seed matters
+    again, _ = injection_case(tmp_path / "b", n=2000)
+    other, _ = injection_case(tmp_path / "c", n=2000, seed=2)
+    np.testing.assert_array_equal(fl.read_cloud(str(again), "1e-05")["positions"], x)
+    assert not np.array_equal(fl.read_cloud(str(other), "1e-05")["positions"], x)
+
+
+def test_random_injection_respects_periodic_images_and_fluid_velocity(tmp_path):
+    case, _ = injection_case(tmp_path / "p", source="cyclic", n=2500, velocity="fluid",
+                             fluid=(0.02, 0, 0))
+    cloud = fl.read_cloud(str(case), "1e-05")
+    x = cloud["positions"]
+    assert len(x) == 2500
+    d = x[:, None, :2] - x[None, :, :2]
+    d[..., 0] -= 1e-3 * np.round(d[..., 0] / 1e-3)      # cyclic in x, 1 mm
+    gap = np.sqrt((d**2).sum(-1))
+    np.fill_diagonal(gap, np.inf)
+    assert gap.min() >= D * (1 - 1e-12)
+    np.testing.assert_allclose(cloud["U"], np.tile([0.02, 0, 0], (2500, 1)), atol=1e-15)
+
+
+def test_random_injection_refuses_what_it_cannot_do(tmp_path):
+    _, log = injection_case(tmp_path / "dense", n=7000)
+    assert "Placed only" in log and "nParticles = 7000" in log
+    _, log = injection_case(tmp_path / "word", n=10, velocity="flow")
+    assert "keyword 'velocity'" in log and "velocity = flow" in log

@@ -52,6 +52,12 @@ public:
 
     // Member Functions
 
+        //- The translations onto periodic images (both signs)
+        const List<vector>& translations() const
+        {
+            return translations_;
+        }
+
         //- Move x onto its image inside the mesh and return its cell;
         //  -1 (x unchanged) if neither x nor an image is inside
         label locate(point& x) const;

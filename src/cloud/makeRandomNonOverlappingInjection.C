@@ -1,0 +1,25 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Description
+    Registers injectionModel randomNonOverlappingInjection with the
+    colliding kinematic cloud of icoUncoupledKinematicParcelFoam and DPMFoam.
+
+\*---------------------------------------------------------------------------*/
+
+#include "basicKinematicCollidingCloud.H"
+#include "RandomNonOverlappingInjection.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makeInjectionModelType
+(
+    RandomNonOverlappingInjection,
+    basicKinematicCollidingCloud
+);
+
+// ************************************************************************* //
