@@ -380,7 +380,6 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     labelList cellStart(mesh.nCells() + 1);
     List<stepCollisions::sphere> spheres(n);
     List<point> xEnd(n);
-    HashTable<label, labelPair, labelPair::Hash<>> indexOf(2*n);
 
     scalar rMax = 0;
     scalar UMax = 0;
@@ -403,7 +402,6 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
             parcels[i] = pPtr;
             cellOf[i] = celli;
-            indexOf.insert(labelPair(p.origProc(), p.origId()), i);
 
             rMax = max(rMax, s.r);
             UMax = max(UMax, mag(s.U));
@@ -425,6 +423,19 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     if (n && (!il_.valid() || range > range_))
     {
         buildInteractionLists(1.5*range);
+    }
+
+    // Referred images are known by identity: only meshes with cyclic (or
+    // processor) neighbours need the look-up
+    HashTable<label, labelPair, labelPair::Hash<>> indexOf;
+    if (il_.valid() && il_->ril().size())
+    {
+        indexOf.resize(2*n);
+        forAll(parcels, i)
+        {
+            const parcelType& p = *parcels[i];
+            indexOf.insert(labelPair(p.origProc(), p.origId()), i);
+        }
     }
 
     labelList imageStart(1, label(0));
