@@ -393,3 +393,28 @@ def test_random_injection_refuses_what_it_cannot_do(tmp_path):
     assert "Placed only" in log and "nParticles = 7000" in log
     _, log = injection_case(tmp_path / "word", n=10, velocity="flow")
     assert "keyword 'velocity'" in log and "velocity = flow" in log
+
+
+# ------------------------------------------------------ overlapping pairs
+
+def test_overlapping_pairs_collide_if_approaching_and_are_left_if_not(tmp_path):
+    """Pairs found overlapping by 10% of a diameter: the approaching one is
+    collided at once (e = 1, f = 0, head-on, equal masses: the velocities
+    swap, no explosion), the separating one is left to separate."""
+    gas = hdg.make_case(str(tmp_path / "overlap"), n=4, phi=0.01, coeffs=elastic_coeffs(),
+                        seed=5, delta_t=1e-5, end_time=1e-5, write_interval=1)
+    L, z = gas["L"], gas["positions"][0, 2]
+    x = np.array([[0.2 * L, 0.3 * L, z], [0.2 * L + 0.9 * D, 0.3 * L, z],
+                  [0.7 * L, 0.7 * L, z], [0.7 * L + 0.9 * D, 0.7 * L, z]])
+    U = np.array([[0.01, 0, 0], [-0.01, 0, 0], [-0.01, 0, 0], [0.01, 0, 0]])
+    # Start one step back along their paths: the cloud takes x - U dt as
+    # where each particle began the step it is collided in
+    hdg.write_cloud(gas["directory"], x - U * 1e-5, U, D, 2200.0)
+    hdg.run_case(gas["directory"])
+    cloud = fl.read_cloud(gas["directory"], "1e-05")
+    Uafter = cloud["U"][np.argsort(cloud["origId"])]
+    np.testing.assert_allclose(Uafter, [[-0.01, 0, 0], [0.01, 0, 0], [-0.01, 0, 0],
+                                        [0.01, 0, 0]], rtol=0, atol=1e-15)
+    log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
+    assert "1 pairs collided while overlapping" in log
+    assert counters(gas["directory"])[-1, 1] == 1
