@@ -76,7 +76,7 @@ def _open_text(path):
         )
 
 
-def _split_header(path):
+def split_header(path):
     """Return (FoamFile header as a dict of strings, body text) of ``path``.
 
     Comments are removed first; a file without a FoamFile block has an empty
@@ -159,7 +159,7 @@ def read_foam_list(path, width=None):
     (n, width) otherwise; labelField gives int64. Handles the FoamFile
     header, comments, "N(...)", uniform "N{v}" and empty "0()".
     """
-    header, body = _split_header(path)
+    header, body = split_header(path)
     cls = header.get("class", "")
     widths = {
         "labelField": 1,
@@ -188,7 +188,7 @@ def read_positions(path):
     positions and an int64 (n,) array of cell labels (-1 where a hand-written
     initial file leaves the cell for OpenFOAM to find).
     """
-    header, body = _split_header(path)
+    header, body = split_header(path)
     values = _parse_list(body, 4, path)
     return values[:, :3].copy(), np.rint(values[:, 3]).astype(np.int64)
 

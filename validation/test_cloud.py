@@ -11,7 +11,6 @@ chi; Haff's law to 10% (its homogeneous cooling ignores the Sonine
 correction and the slow clustering of a finite box).
 """
 import copy
-import glob
 import math
 import os
 import re
@@ -25,6 +24,7 @@ import cohesive_collide as cc
 import foam_lagrangian as fl
 import hard_disk_gas as hdg
 import kinetic_theory as kt
+import plotCollisions as pc
 
 TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
@@ -32,15 +32,16 @@ S45 = math.sqrt(0.5)
 D = 10e-6
 
 
-def counters(case, cloud="kinematicCloud"):
-    """collisions.dat of every start time of a case, in time order: columns
-    time, collisions, bounces, agglomerations, repeats, wallCollisions,
-    parcels."""
-    files = glob.glob(os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere",
-                                   "*", "collisions.dat"))
-    assert files, "no collisions.dat in " + case
-    files.sort(key=lambda f: float(os.path.basename(os.path.dirname(f))))
-    return np.vstack([np.loadtxt(f, ndmin=2) for f in files])
+COLUMNS = ("time", "collisions", "bounces", "agglomerations", "repeats", "wallCollisions",
+           "parcels")
+
+
+def counters(case):
+    """collisions.dat of a case over all its start times, as plotCollisions
+    reads it: columns time, collisions, bounces, agglomerations, repeats,
+    wallCollisions, parcels."""
+    c = pc.read_collisions(case)
+    return np.column_stack([c[k] for k in COLUMNS])
 
 
 def set_entry(path, key, value):

@@ -1,0 +1,312 @@
+"""The channel tutorial (tutorials/channelAgglomeration) and its scripts:
+caseSetup.py's options and the dictionaries it feeds,
+scripts/checkPoiseuille.py against an analytic profile, plotCollisions.py
+and plotParticles.py on made-up output, and the whole chain, short.
+
+Tolerances: an analytic Poiseuille field written with 17 digits reads back
+to 1e-12; positions are compared with the exact separation d (1e-12
+relative); the counters are integers and compare exactly.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import checkPoiseuille as cp
+import foam_lagrangian as fl
+import plotCollisions as pc
+import plotParticles as pp
+
+TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+CHANNEL = os.path.join(TOP, "tutorials", "channelAgglomeration")
+SCRIPTS = os.path.join(TOP, "scripts")
+D = 10e-6
+
+
+def tutorial_copy(tmp_path):
+    """A copy of the tutorial's input files (no run output)."""
+    dest = tmp_path / "channelAgglomeration"
+    patterns = shutil.ignore_patterns("log.*", "postProcessing", "polyMesh", "*.png",
+                                      "__pycache__")
+
+    def ignore(directory, names):
+        skip = set(patterns(directory, names))
+        for name in names:
+            try:
+                float(name)                       # a time directory
+                skip.add(name)
+            except ValueError:
+                pass
+        return skip
+
+    shutil.copytree(CHANNEL, dest, ignore=ignore)
+    return dest
+
+
+def setup(dest, *options):
+    return subprocess.run([sys.executable, str(dest / "caseSetup.py")] + list(options),
+                          capture_output=True, text=True)
+
+
+def expand(case, path):
+    """foamDictionary -expand of a case file, as text."""
+    proc = subprocess.run(["foamDictionary", "-case", str(case), "-expand",
+                           os.path.join(str(case), path)],
+                          capture_output=True, text=True, check=True)
+    return proc.stdout
+
+
+def entries_text(text, block):
+    """The text of the first sub-dictionary ``block`` in text."""
+    m = re.search(r"\b%s\s*\{" % block, text)
+    assert m, block
+    depth, i = 1, m.end()
+    while depth:
+        depth += {"{": 1, "}": -1}.get(text[i], 0)
+        i += 1
+    return text[m.end():i - 1]
+
+
+def entries(text, block):
+    """The 'key value;' entries of the first sub-dictionary ``block`` in text."""
+    body = entries_text(text, block)
+    while "{" in body:                              # its own entries only
+        body = re.sub(r"\w+\s*\{[^{}]*\}", " ", body)
+    return dict(re.findall(r"(\w+)\s+([^;{}]+);", body))
+
+
+# ------------------------------------------------------------- caseSetup.py
+
+def test_case_setup_refuses_bad_options(tmp_path):
+    dest = tutorial_copy(tmp_path)
+    for options, words in ((["-particles", "2500000"], "jams"),
+                           (["-Re", "9000"], "stability"),
+                           (["-tangentialCriterion", "maybe"], "invalid choice"),
+                           (["-d", "-1"], "positive"),
+                           (["-writeInterval", "1"], "nothing")):
+        proc = setup(dest, *options)
+        assert proc.returncode == 2 and words in proc.stderr, (options, proc.stderr)
+        assert "Traceback" not in proc.stderr
+
+
+def test_dictionaries_take_the_options(tmp_path):
+    """foamDictionary -expand: the defaults are the paper's and the
+    two-particle tutorial's coefficients; options reach every dictionary."""
+    dest = tutorial_copy(tmp_path)
+    assert setup(dest, "-quiet").returncode == 0
+    part, flow = dest / "particles", dest / "flow"
+    cloud = expand(part, "constant/kinematicCloudProperties")
+    ours = entries(cloud, "cohesiveHardSphereCoeffs")
+    theirs = entries(expand(os.path.join(TOP, "tutorials", "twoParticleCollision", "cohesive"),
+                            "constant/kinematicCloudProperties"), "cohesiveHardSphereCoeffs")
+    assert {k: float(v) if re.match(r"[-\d.]", v) else v for k, v in ours.items()} == \
+        {k: float(v) if re.match(r"[-\d.]", v) else v for k, v in theirs.items()}
+    inj = entries(entries_text(cloud, "injectionModels"), "particles")
+    assert inj["type"] == "randomNonOverlappingInjection" and inj["nParticle"] == "1"
+    assert inj["nParticles"] == "20000" and inj["velocity"] == "zero"
+    assert float(entries(cloud, "fixedValueDistribution")["value"]) == D
+    assert entries_text(cloud, "particleForces").split() == ["sphereDrag", ";"]
+    assert "(1.5 0 0)" in re.sub(r"\s+", " ", expand(flow, "system/fvOptions")).replace("( ", "(").replace(" )", ")")
+    control = expand(part, "system/controlDict")
+    assert re.search(r"\bdeltaT\s+4e-05;", control)
+    assert re.search(r"\bendTime\s+0.1;", control)
+    assert setup(dest, "-quiet", "-H", "0.02", "-Re", "500", "-nu", "1e-5", "-rhoInf", "1",
+                 "-d", "12e-6", "-tangentialCriterion", "none", "-particles", "10",
+                 "-deltaT", "2e-5").returncode == 0
+    cloud = expand(part, "constant/kinematicCloudProperties")
+    assert entries(cloud, "cohesiveHardSphereCoeffs")["tangentialCriterion"] == "none"
+    assert float(entries(cloud, "fixedValueDistribution")["value"]) == 12e-6
+    fv = re.sub(r"\s+", " ", expand(flow, "system/fvOptions"))
+    assert re.search(r"Ubar \( ?0.25 0 0 ?\)", fv)                 # 500 * 1e-5 / 0.02
+    tp = expand(part, "constant/transportProperties")
+    assert re.search(r"\bnu\s+1e-05;", tp) and re.search(r"\brhoInf\s+1;", tp)
+    mesh = expand(flow, "system/blockMeshDict")
+    assert "0.08" in mesh and "0.02" in mesh                          # L = 4 H
+    assert re.search(r"\bdeltaT\s+2e-05;", expand(part, "system/controlDict"))
+
+
+# --------------------------------------------------------- checkPoiseuille
+
+@pytest.fixture(scope="module")
+def flow_mesh(tmp_path_factory):
+    dest = tutorial_copy(tmp_path_factory.mktemp("mesh"))
+    assert setup(dest, "-quiet").returncode == 0
+    flow = dest / "flow"
+    subprocess.run(["blockMesh"], cwd=flow, check=True, capture_output=True)
+    return flow
+
+
+def write_profile(flow, time, u_of_eta):
+    geom = cp.cell_geometry(str(flow))
+    eta = geom["centres"][:, 1] / 0.01
+    u = u_of_eta(eta)
+    d = flow / time
+    d.mkdir(exist_ok=True)
+    body = "\n".join("(%.17g 0 0)" % v for v in u)
+    (d / "U").write_text(
+        "FoamFile { version 2.0; format ascii; class volVectorField; object U; }\n"
+        "dimensions [0 1 -1 0 0 0 0];\ninternalField nonuniform List<vector>\n"
+        "%d\n(\n%s\n)\n;\nboundaryField { }\n" % (len(u), body))
+
+
+def test_check_poiseuille_on_the_analytic_profile(flow_mesh):
+    write_profile(flow_mesh, "1", lambda eta: 6 * 1.5 * eta * (1 - eta))
+    r = cp.check_poiseuille(str(flow_mesh), "1")
+    assert r["Umean"] == 1.5 and abs(r["H"] - 0.01) < 1e-15 and len(r["y"]) == 32
+    assert abs(r["centreline_ratio"] - 1.5) < 1e-12
+    assert r["max_deviation"] < 1e-12 and r["passed"]
+    # The midpoint rule on a parabola: 1 + (1/2)(1/32)^2
+    assert abs(r["bulk_ratio"] - (1 + 0.5 / 32 ** 2)) < 1e-12
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "checkPoiseuille.py"),
+                           str(flow_mesh), "--time", "1"], capture_output=True, text=True)
+    assert proc.returncode == 0 and "u_c/U_mean = 1.500000" in proc.stdout
+
+
+def test_check_poiseuille_fails_a_flat_profile(flow_mesh):
+    write_profile(flow_mesh, "2", lambda eta: 1.5 + 0.9 * eta * (1 - eta))
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "checkPoiseuille.py"),
+                           str(flow_mesh), "--time", "2"], capture_output=True, text=True)
+    assert proc.returncode == 1 and "FAILED" in proc.stderr
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "checkPoiseuille.py"),
+                           str(flow_mesh), "--time", "7"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "no time 7" in proc.stderr and "Traceback" not in proc.stderr
+
+
+# --------------------------------------------------------- plotCollisions
+
+def write_counters(case, start, rows):
+    d = case / "postProcessing" / "kinematicCloud" / "cohesiveHardSphere" / start
+    d.mkdir(parents=True)
+    text = "# cohesiveHardSphere collisions, cumulative\n# Time\tcollisions\tbounces\t" \
+           "agglomerations\trepeats\twallCollisions\tparcels\n"
+    text += "".join("\t".join("%g" % v for v in r) + "\n" for r in rows)
+    (d / "collisions.dat").write_text(text)
+
+
+def test_collisions_are_joined_over_restarts(tmp_path):
+    case = tmp_path / "case"
+    write_counters(case, "0", [(t, 2 * k, k, k, 0, 0, 100 - k)
+                               for k, t in enumerate([1, 2, 3, 4, 5])])
+    # restarted from the write at t = 3: its rows after 3 replace the first run's
+    write_counters(case, "3", [(4, 8, 4, 4, 0, 1, 96), (5, 10, 6, 4, 0, 1, 96),
+                               (6, 12, 6, 6, 0, 1, 94)])
+    c = pc.read_collisions(str(case))
+    np.testing.assert_array_equal(c["time"], [1, 2, 3, 4, 5, 6])
+    np.testing.assert_array_equal(c["collisions"], [0, 2, 4, 8, 10, 12])
+    np.testing.assert_array_equal(c["agglomerations"], [0, 1, 2, 4, 4, 6])
+    assert np.isnan(c["fraction"][0]) and c["fraction"][-1] == 0.5
+    out = tmp_path / "fig7.png"
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotCollisions.py"),
+                           str(case), "-o", str(out)], capture_output=True, text=True)
+    assert proc.returncode == 0 and out.stat().st_size > 10000
+    assert "collisions 12, agglomerations 6 (50.00%" in proc.stdout
+
+
+def test_plot_collisions_without_counters_says_so(tmp_path):
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotCollisions.py"),
+                           str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 1 and "collisions.dat" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+# ----------------------------------------------------------- plotParticles
+
+def write_cloud(case, time, x, d):
+    cdir = case / time / "lagrangian" / "kinematicCloud"
+    cdir.mkdir(parents=True)
+    head = "FoamFile { version 2.0; format ascii; class %s; object %s; }\n"
+    (cdir / "positions").write_text(
+        head % ("Cloud<basicKinematicCollidingParcel>", "positions") + "%d\n(\n" % len(x)
+        + "".join("(%.17g %.17g 1e-4) -1\n" % tuple(p) for p in x) + ")\n")
+    (cdir / "d").write_text(head % ("scalarField", "d") + "%d\n(\n" % len(d)
+                            + "".join("%.17g\n" % v for v in d) + ")\n")
+
+
+def test_snapshot_tells_agglomerates_from_primaries(tmp_path):
+    case = tmp_path / "case"
+    x = [(0.020, 0.005), (0.0201, 0.005), (0.0202, 0.005), (0.03998, 0.005), (1e-5, 0.005)]
+    d = [D, D * 2 ** (1 / 3), D * 5 ** (1 / 3), D, D * 3 ** (1 / 3)]
+    write_cloud(case, "0.01", x, d)
+    s = pp.snapshot(str(case), period=0.04, centre=(0.0201, 0.005), size=(1e-3, 1e-3))
+    assert s["time"] == "0.01" and s["d_primary"] == D and s["n_total"] == 5
+    np.testing.assert_array_equal(s["n"], [1, 2, 5])
+    np.testing.assert_array_equal(s["primary"], [True, False, False])
+    assert s["n_agglomerates_total"] == 3
+    # across the cyclic end: the particle at x = 10 um and the image of the
+    # one at L - 20 um
+    s = pp.snapshot(str(case), period=0.04, centre=(0.0, 0.005), size=(1e-4, 1e-4))
+    np.testing.assert_allclose(sorted(s["x"][:, 0]), [-2e-5, 1e-5], rtol=1e-9)
+    np.testing.assert_array_equal(sorted(s["n"]), [1, 3])
+    out = tmp_path / "fig6.png"
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotParticles.py"),
+                           str(case), "--centre", "0.0201", "0.005", "-o", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0 and out.stat().st_size > 10000, proc.stderr
+    for args, words in (([str(tmp_path / "none")], "no such case"),
+                        ([str(tmp_path)], "no Lagrangian data"),
+                        ([str(case), "--time", "0.5"], "no cloud data at t = 0.5")):
+        proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotParticles.py")]
+                              + args + ["-o", str(tmp_path / "x.png")],
+                              capture_output=True, text=True)
+        assert proc.returncode == 1 and words in proc.stderr, proc.stderr
+        assert "Traceback" not in proc.stderr
+
+
+# --------------------------------------------------------------- the chain
+
+def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
+    """The tutorial, reduced: flow to 0.5 s (1000 steps, developed to 0.2%),
+    5000 particles for 0.05 s (1250 steps), both figures. The developed flow
+    is Poiseuille's; particle mass is conserved to 1e-12 and the parcels are
+    N0 - agglomerations at every write; the counters never decrease and
+    agglomerations never exceed collisions; no particle is lost or outside
+    the channel; the figures are drawn from the run's own counters. A second
+    run keeps the flow."""
+    dest = tutorial_copy(tmp_path)
+    n0 = 5000
+    options = ["-flowEndTime", "0.5", "-particles", str(n0), "-endTime", "0.05",
+               "-writeInterval", "0.01"]
+    proc = subprocess.run(["./Allrun"] + options, cwd=dest, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "passed" in proc.stdout and "particles: 1250 steps" in proc.stdout
+    flow = cp.check_poiseuille(str(dest / "flow"))
+    assert abs(flow["centreline_ratio"] / 1.5 - 1) < 0.01 and flow["passed"]
+
+    part = str(dest / "particles")
+    c = pc.read_collisions(part)
+    books = np.column_stack([c["collisions"], c["bounces"], c["agglomerations"],
+                             c["repeats"], c["wallCollisions"]])
+    assert np.all(np.diff(books, axis=0) >= 0)
+    assert np.all(c["agglomerations"] <= c["collisions"])
+    assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
+    mass0 = n0 * 2200 * np.pi * D ** 3 / 6
+    L, H = 0.04, 0.01
+    times = fl.cloud_times(part)
+    assert len(times) >= 5
+    for name in times:
+        cloud = fl.read_cloud(part, name)
+        t = fl.time_value(name)
+        k = np.argmin(np.abs(c["time"] - t))
+        assert abs(c["time"][k] - t) < 1e-9
+        assert cloud["n"] == n0 - c["agglomerations"][k] == c["parcels"][k]
+        mass = (cloud["rho"] * np.pi * cloud["d"] ** 3 / 6).sum()
+        assert abs(mass / mass0 - 1) < 1e-12
+        x, r = cloud["positions"], cloud["d"] / 2
+        assert np.all((x[:, 0] >= 0) & (x[:, 0] <= L))
+        assert np.all((x[:, 1] >= r * (1 - 1e-9)) & (x[:, 1] <= H - r * (1 - 1e-9)))
+
+    # The figures, from these counters: the printed totals are the run's
+    assert (dest / "collisions.png").stat().st_size > 10000
+    assert (dest / "particles.png").stat().st_size > 10000
+    assert ("collisions %d, agglomerations %d" % (c["collisions"][-1], c["agglomerations"][-1])
+            in proc.stdout)
+
+    proc = subprocess.run(["./Allrun"] + options[:2] + ["-particles", "20", "-endTime",
+                          "0.0004"], cwd=dest, capture_output=True, text=True)
+    assert proc.returncode == 0 and "developed before" in proc.stdout, proc.stdout
+    subprocess.run(["./Allclean"], cwd=dest, check=True, capture_output=True)
+    assert not (dest / "flow" / "constant" / "polyMesh").exists()
