@@ -110,10 +110,13 @@ def test_dictionaries_take_the_options(tmp_path):
     assert inj["nParticles"] == "20000" and inj["velocity"] == "zero"
     assert float(entries(cloud, "fixedValueDistribution")["value"]) == D
     assert entries_text(cloud, "particleForces").split() == ["sphereDrag", ";"]
-    assert "(1.5 0 0)" in re.sub(r"\s+", " ", expand(flow, "system/fvOptions")).replace("( ", "(").replace(" )", ")")
+    assert "(5 0 0)" in re.sub(r"\s+", " ", expand(flow, "system/fvOptions")).replace("( ", "(").replace(" )", ")")
     control = expand(part, "system/controlDict")
-    assert re.search(r"\bdeltaT\s+4e-05;", control)
-    assert re.search(r"\bendTime\s+0.1;", control)
+    # 0.29 cells per step at the centreline, 1.5 U_mean = 7.5 m/s, cells of
+    # H/32, a whole number of steps per write (every endTime/5 = 1 ms)
+    deltaT = float(re.search(r"\bdeltaT\s+([^;]+);", control).group(1))
+    assert deltaT == pytest.approx(0.001 / round(0.001 / (0.29 * 0.003 / 32 / 7.5)), rel=1e-5)
+    assert re.search(r"\bendTime\s+0.005;", control)
     assert setup(dest, "-quiet", "-H", "0.02", "-Re", "500", "-nu", "1e-5", "-rhoInf", "1",
                  "-d", "12e-6", "-tangentialCriterion", "none", "-particles", "10",
                  "-deltaT", "2e-5").returncode == 0
@@ -134,7 +137,7 @@ def test_dictionaries_take_the_options(tmp_path):
 @pytest.fixture(scope="module")
 def flow_mesh(tmp_path_factory):
     dest = tutorial_copy(tmp_path_factory.mktemp("mesh"))
-    assert setup(dest, "-quiet").returncode == 0
+    assert setup(dest, "-quiet", "-H", "0.01").returncode == 0     # U_mean 1.5 m/s
     flow = dest / "flow"
     subprocess.run(["blockMesh"], cwd=flow, check=True, capture_output=True)
     return flow
@@ -259,8 +262,9 @@ def test_snapshot_tells_agglomerates_from_primaries(tmp_path):
 # --------------------------------------------------------------- the chain
 
 def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
-    """The tutorial, reduced: flow to 0.5 s (1000 steps, developed to 0.2%),
-    5000 particles for 0.05 s (1250 steps), both figures. The developed flow
+    """The tutorial, reduced: flow to 0.06 s (0.1 H^2/nu, 1334 steps,
+    developed to 0.1%), 5000 particles for 1 ms (275 steps), both figures.
+    The developed flow
     is Poiseuille's; particle mass is conserved to 1e-12 and the parcels are
     N0 - agglomerations at every write; the counters never decrease and
     agglomerations never exceed collisions; no particle is lost or outside
@@ -268,11 +272,11 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
     run keeps the flow."""
     dest = tutorial_copy(tmp_path)
     n0 = 5000
-    options = ["-flowEndTime", "0.5", "-particles", str(n0), "-endTime", "0.05",
-               "-writeInterval", "0.01"]
+    options = ["-flowEndTime", "0.06", "-particles", str(n0), "-endTime", "0.001",
+               "-writeInterval", "0.0002"]
     proc = subprocess.run(["./Allrun"] + options, cwd=dest, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "passed" in proc.stdout and "particles: 1250 steps" in proc.stdout
+    assert "passed" in proc.stdout and "particles: 275 steps" in proc.stdout
     flow = cp.check_poiseuille(str(dest / "flow"))
     assert abs(flow["centreline_ratio"] / 1.5 - 1) < 0.01 and flow["passed"]
 
@@ -284,7 +288,7 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
     assert np.all(c["agglomerations"] <= c["collisions"])
     assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
     mass0 = n0 * 2200 * np.pi * D ** 3 / 6
-    L, H = 0.04, 0.01
+    L, H = 0.012, 0.003
     times = fl.cloud_times(part)
     assert len(times) >= 5
     for name in times:
@@ -306,7 +310,7 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
             in proc.stdout)
 
     proc = subprocess.run(["./Allrun"] + options[:2] + ["-particles", "20", "-endTime",
-                          "0.0004"], cwd=dest, capture_output=True, text=True)
+                          "0.0001"], cwd=dest, capture_output=True, text=True)
     assert proc.returncode == 0 and "developed before" in proc.stdout, proc.stdout
     subprocess.run(["./Allclean"], cwd=dest, check=True, capture_output=True)
     assert not (dest / "flow" / "constant" / "polyMesh").exists()

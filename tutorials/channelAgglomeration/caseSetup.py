@@ -12,11 +12,11 @@ their values from it ($H, $Ubar, $dParticle, ...): nothing else needs
 editing. The defaults are the paper's scene (Kosinski & Hoffmann 2010,
 Section 7, Figs. 5-7): 20000 quartz particles of 10 um in a 2-D channel,
 L = 4 H, 128 x 32 cells, Re = 1000. The paper gives neither H nor the fluid:
-here air at 20 C (nu = 1.5e-5 m2/s, rhoInf = 1.2 kg/m3) and H = 1 cm, so
-U_mean = Re nu/H = 1.5 m/s.
+here air at 20 C (nu = 1.5e-5 m2/s, rhoInf = 1.2 kg/m3) and H = 3 mm, so
+U_mean = Re nu/H = 5 m/s (README.md says why).
 
     python3 caseSetup.py -help
-    python3 caseSetup.py -particles 50 -endTime 0.004
+    python3 caseSetup.py -particles 50 -endTime 0.0005
     python3 caseSetup.py -restoreDefaults   # the files as in git
 
 Options are written OpenFOAM-style, with one dash.
@@ -94,7 +94,7 @@ def parser():
         "agglomerate in it, frozen (particles/), and draw Fig. 7 "
         "(collisions.png) and Fig. 6 (particles.png). Defaults are the "
         "paper's scene; H and the fluid, which the paper does not give, are "
-        "air at 20 C in a 1 cm channel.",
+        "air at 20 C in a 3 mm channel (see README.md).",
         formatter_class=_Formatter,
         allow_abbrev=False,
         add_help=False,
@@ -105,7 +105,7 @@ def parser():
         group.add_argument("-" + name, dest=name, **kw)
 
     g = p.add_argument_group("channel and fluid (stage a: flow/)")
-    opt(g, "H", type=_positive, default=0.01, metavar="M",
+    opt(g, "H", type=_positive, default=0.003, metavar="M",
         help="channel height [m]; length 4 H, 128 x 32 cells")
     opt(g, "Re", type=_positive, default=1000.0,
         help="Reynolds number U_mean H/nu, at most 7000 (laminar)")
@@ -146,9 +146,9 @@ def parser():
         help="least surface gap between injected particles and to walls [m]")
 
     g = p.add_argument_group("particle run")
-    opt(g, "endTime", type=_positive, default=0.1, metavar="S", help="end time [s]")
-    opt(g, "deltaT", type=_positive, default=4e-5, metavar="S",
-        help="time step [s] (4e-5: 0.29 cells per step at the centreline)")
+    opt(g, "endTime", type=_positive, default=0.005, metavar="S", help="end time [s]")
+    opt(g, "deltaT", type=_positive, default=None, metavar="S",
+        help="time step [s] (default: 0.29 cells per step at the centreline)")
     opt(g, "writeInterval", type=_positive, default=None, metavar="S",
         help="write interval [s] (default endTime/5)")
     opt(g, "maxCo", type=_positive, default=0.3,
@@ -176,6 +176,9 @@ def derive(a):
     nflow += nflow % 2
     flowDeltaT = flowEndTime / nflow
     writeInterval = a.writeInterval if a.writeInterval else a.endTime / 5
+    # The cloud's step: 0.29 cells at the centreline, a whole number per write
+    deltaT = a.deltaT if a.deltaT else 0.29 * dx / Umax
+    deltaT = writeInterval / max(1, round(writeInterval / deltaT))
     mu = a.nu * a.rhoInf
     tau = a.rho * a.d ** 2 / (18 * mu)
     return {
@@ -193,9 +196,9 @@ def derive(a):
         "tangentialCriterion": a.tangentialCriterion, "cohesion": a.cohesion,
         "agglomeration": a.agglomeration,
         "injectionVelocity": a.velocity, "minGap": a.minGap,
-        "cloudEndTime": a.endTime, "cloudDeltaT": a.deltaT,
+        "cloudEndTime": a.endTime, "cloudDeltaT": deltaT,
         "cloudWriteInterval": writeInterval, "cloudMaxCo": a.maxCo,
-        "cellsPerStep": Umax * a.deltaT / dx,
+        "cellsPerStep": Umax * deltaT / dx,
         "tauP": tau,
         "Rep0": Umax * a.d / a.nu,
         "areaFraction": a.particles * math.pi * a.d ** 2 / 4 / (L * H),
