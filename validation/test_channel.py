@@ -47,7 +47,7 @@ def tutorial_copy(tmp_path):
     return dest
 
 
-def setup(dest, *options):
+def case_setup(dest, *options):
     return subprocess.run([sys.executable, str(dest / "caseSetup.py")] + list(options),
                           capture_output=True, text=True)
 
@@ -88,7 +88,7 @@ def test_case_setup_refuses_bad_options(tmp_path):
                            (["-tangentialCriterion", "maybe"], "invalid choice"),
                            (["-d", "-1"], "positive"),
                            (["-writeInterval", "1"], "nothing")):
-        proc = setup(dest, *options)
+        proc = case_setup(dest, *options)
         assert proc.returncode == 2 and words in proc.stderr, (options, proc.stderr)
         assert "Traceback" not in proc.stderr
 
@@ -97,7 +97,7 @@ def test_dictionaries_take_the_options(tmp_path):
     """foamDictionary -expand: the defaults are the paper's and the
     two-particle tutorial's coefficients; options reach every dictionary."""
     dest = tutorial_copy(tmp_path)
-    assert setup(dest, "-quiet").returncode == 0
+    assert case_setup(dest, "-quiet").returncode == 0
     part, flow = dest / "particles", dest / "flow"
     cloud = expand(part, "constant/kinematicCloudProperties")
     ours = entries(cloud, "cohesiveHardSphereCoeffs")
@@ -117,7 +117,7 @@ def test_dictionaries_take_the_options(tmp_path):
     deltaT = float(re.search(r"\bdeltaT\s+([^;]+);", control).group(1))
     assert deltaT == pytest.approx(0.001 / round(0.001 / (0.29 * 0.003 / 32 / 7.5)), rel=1e-5)
     assert re.search(r"\bendTime\s+0.005;", control)
-    assert setup(dest, "-quiet", "-H", "0.02", "-Re", "500", "-nu", "1e-5", "-rhoInf", "1",
+    assert case_setup(dest, "-quiet", "-H", "0.02", "-Re", "500", "-nu", "1e-5", "-rhoInf", "1",
                  "-d", "12e-6", "-tangentialCriterion", "none", "-particles", "10",
                  "-deltaT", "2e-5").returncode == 0
     cloud = expand(part, "constant/kinematicCloudProperties")
@@ -137,7 +137,7 @@ def test_dictionaries_take_the_options(tmp_path):
 @pytest.fixture(scope="module")
 def flow_mesh(tmp_path_factory):
     dest = tutorial_copy(tmp_path_factory.mktemp("mesh"))
-    assert setup(dest, "-quiet", "-H", "0.01").returncode == 0     # U_mean 1.5 m/s
+    assert case_setup(dest, "-quiet", "-H", "0.01").returncode == 0     # U_mean 1.5 m/s
     flow = dest / "flow"
     subprocess.run(["blockMesh"], cwd=flow, check=True, capture_output=True)
     return flow
