@@ -419,3 +419,37 @@ def test_overlapping_pairs_collide_if_approaching_and_are_left_if_not(tmp_path):
     log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
     assert "1 pairs collided while overlapping" in log
     assert counters(gas["directory"])[-1, 1] == 1
+
+
+# ----------------------------------------------------------------- DPMFoam
+
+def test_dpmfoam_runs_the_model(tmp_path):
+    """OpenFOAM's own DPMFoam tutorial Goldschmidt (24750 particles of one
+    particle each, 3-D, walls; from Debian's source package, which
+    scripts/setup.sh keeps) with collisionModel cohesiveHardSphere in place
+    of pairCollision: it runs, writes its counters every step, and keeps
+    the particles."""
+    tarball = os.path.join(TOP, ".openfoam", "noLink", "download",
+                           "openfoam_1912.200626.orig.tar.bz2")
+    subprocess.run(["tar", "-xjf", tarball, "-C", str(tmp_path), "--strip-components=4",
+                    "--wildcards", "--no-wildcards-match-slash",
+                    "*/tutorials/lagrangian/DPMFoam/Goldschmidt"], check=True)
+    case = tmp_path / "Goldschmidt"
+    props = case / "constant" / "kinematicCloudProperties"
+    text = props.read_text()
+    a, b = text.index("    collisionModel pairCollision;"), \
+        text.index("    stochasticCollisionModel none;")
+    props.write_text(text[:a] + "    collisionModel cohesiveHardSphere;\n"
+                     + cc.foam_dict({"cohesiveHardSphereCoeffs": cc.PAPER_COEFFS}, "    ")
+                     + "\n\n" + text[b:])
+    control = case / "system" / "controlDict"
+    set_entry(str(control), "endTime", "0.001")
+    set_entry(str(control), "writeInterval", "0.001")
+    control.write_text(control.read_text().replace(
+        "application", 'libs ("libcohesiveHardSphere.so");\n\napplication', 1))
+    subprocess.run(["blockMesh"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["DPMFoam"], cwd=case, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr
+    assert "Selecting collision model cohesiveHardSphere" in proc.stdout
+    dat = counters(str(case))
+    assert len(dat) == 50 and np.all(dat[:, 6] == 24750 - dat[:, 3])
