@@ -27,7 +27,8 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 
 # ---- the machine must be Debian 12 -----------------------------------------
-. /etc/os-release 2>/dev/null || die "no /etc/os-release: this is not Debian 12"
+osRelease=${SETUP_OS_RELEASE:-/etc/os-release}     # another file: for tests
+. "$osRelease" 2>/dev/null || die "no $osRelease: this is not Debian 12"
 [ "${ID:-}" = debian ] && [ "${VERSION_ID:-}" = 12 ] \
     || die "this is ${PRETTY_NAME:-an unknown system}; Debian 12 (bookworm) is required"
 
