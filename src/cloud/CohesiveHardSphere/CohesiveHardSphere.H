@@ -189,12 +189,6 @@ public:
 
     // Member Functions
 
-        //- The law
-        const cohesiveHardSphereLaw& law() const
-        {
-            return law_;
-        }
-
         //- Hard spheres need no sub-cycles
         virtual label nSubCycles() const
         {

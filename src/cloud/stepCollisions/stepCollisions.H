@@ -310,12 +310,6 @@ public:
             return host_[i];
         }
 
-        //- The parents of a sphere made in the step
-        const labelPair& parents(const label i) const
-        {
-            return parents_[i];
-        }
-
         const counts& stepCounts() const
         {
             return counts_;
