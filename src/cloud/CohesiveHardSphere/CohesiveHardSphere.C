@@ -19,6 +19,7 @@ class Foam::CohesiveHardSphere<CloudType>::cellNeighbours
     public stepCollisions::neighbourSource
 {
     const labelListList& cellCells_;
+    const List<scalarList>& cellCellGaps_;
     const labelList& cellStart_;
     const labelList& cellOf_;
     const labelListList& rilInverse_;
@@ -28,11 +29,32 @@ class Foam::CohesiveHardSphere<CloudType>::cellNeighbours
     const labelListList& cellWalls_;
     const List<stepCollisions::wallFace>& walls_;
 
+    //- Bounds of the particles' velocities in each cell
+    const List<vector>& UMin_;
+    const List<vector>& UMax_;
+
+    //- Largest radius, and the step
+    const scalar rMax_;
+    const scalar deltaT_;
+
+    //- Whether particles of cells celli and cellj, gap apart, can meet
+    bool inReach(const label celli, const label cellj, const scalar gap) const
+    {
+        // Largest relative velocity of a particle of one and one of the other
+        const vector dU
+        (
+            max(UMax_[celli] - UMin_[cellj], UMax_[cellj] - UMin_[celli])
+        );
+        // Contact plus the relative path, doubled for changed paths
+        return gap <= 2*rMax_ + 2*mag(dU)*deltaT_;
+    }
+
 public:
 
     cellNeighbours
     (
         const labelListList& cellCells,
+        const List<scalarList>& cellCellGaps,
         const labelList& cellStart,
         const labelList& cellOf,
         const labelListList& rilInverse,
@@ -40,10 +62,15 @@ public:
         const labelList& imageIndex,
         const List<vector>& imageShift,
         const labelListList& cellWalls,
-        const List<stepCollisions::wallFace>& walls
+        const List<stepCollisions::wallFace>& walls,
+        const List<vector>& UMin,
+        const List<vector>& UMax,
+        const scalar rMax,
+        const scalar deltaT
     )
     :
         cellCells_(cellCells),
+        cellCellGaps_(cellCellGaps),
         cellStart_(cellStart),
         cellOf_(cellOf),
         rilInverse_(rilInverse),
@@ -51,7 +78,11 @@ public:
         imageIndex_(imageIndex),
         imageShift_(imageShift),
         cellWalls_(cellWalls),
-        walls_(walls)
+        walls_(walls),
+        UMin_(UMin),
+        UMax_(UMax),
+        rMax_(rMax),
+        deltaT_(deltaT)
     {}
 
     virtual void neighbours
@@ -61,9 +92,19 @@ public:
     ) const
     {
         const label celli = cellOf_[i];
+        const labelList& cells = cellCells_[celli];
 
-        for (const label cellj : cellCells_[celli])
+        forAll(cells, k)
         {
+            const label cellj = cells[k];
+            if
+            (
+                cellStart_[cellj] == cellStart_[cellj + 1]
+             || !inReach(celli, cellj, cellCellGaps_[celli][k])
+            )
+            {
+                continue;
+            }
             for (label j = cellStart_[cellj]; j < cellStart_[cellj + 1]; ++j)
             {
                 if (j != i)
@@ -178,9 +219,24 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         }
     }
     cellCells_.setSize(mesh.nCells());
+    cellCellGaps_.setSize(mesh.nCells());
+    List<boundBox> cellBbs(mesh.nCells());
+    forAll(cellBbs, celli)
+    {
+        cellBbs[celli] = boundBox(mesh.points(), mesh.cellPoints()[celli], false);
+    }
     forAll(cellCells, celli)
     {
         cellCells_[celli].transfer(cellCells[celli]);
+
+        const boundBox& a = cellBbs[celli];
+        scalarList& gaps = cellCellGaps_[celli];
+        gaps.setSize(cellCells_[celli].size());
+        forAll(gaps, k)
+        {
+            const boundBox& b = cellBbs[cellCells_[celli][k]];
+            gaps[k] = mag(max(max(b.min() - a.max(), a.min() - b.max()), vector::zero));
+        }
     }
 
     Map<label> wallOfFace(2*walls_.size());
@@ -279,6 +335,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     il_(),
     range_(0),
     cellCells_(),
+    cellCellGaps_(),
     walls_(),
     cellWalls_(),
     collisions_(0),
@@ -383,6 +440,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     scalar rMax = 0;
     scalar UMax = 0;
+    List<vector> cellUMin(mesh.nCells(), vector::max);
+    List<vector> cellUMax(mesh.nCells(), vector::min);
     label i = 0;
     forAll(occupancy, celli)
     {
@@ -405,6 +464,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
             rMax = max(rMax, s.r);
             UMax = max(UMax, mag(s.U));
+            cellUMin[celli] = min(cellUMin[celli], s.U);
+            cellUMax[celli] = max(cellUMax[celli], s.U);
             ++i;
         }
     }
@@ -472,6 +533,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     const cellNeighbours source
     (
         cellCells_,
+        cellCellGaps_,
         cellStart,
         cellOf,
         il_.valid() ? il_->rilInverse() : noLists,
@@ -479,7 +541,11 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         imageIndex,
         imageShift,
         cellWalls_,
-        walls_
+        walls_,
+        cellUMin,
+        cellUMax,
+        rMax,
+        dt
     );
 
     stepCollisions step(law_, source, dt, spheres);

@@ -24,7 +24,11 @@ Description
       through OpenFOAM's InteractionLists, which also refer the periodic
       images of particles across cyclic patches; its range (twice the
       largest radius plus four times the largest displacement per step,
-      with 50% headroom) grows by itself when needed;
+      with 50% headroom) grows by itself when needed. Each step a pair of
+      cells is searched only if their gap is within reach of the relative
+      motion of their particles (twice the largest radius plus twice the
+      largest relative displacement in the step), so particles that move
+      together in a fast flow search no further than slow ones;
     - particles that collided are moved to where their new paths end;
       agglomerates replace their parents as new parcels
       (AgglomerateInjector);
@@ -126,6 +130,9 @@ private:
 
         //- Cells in range of each cell, itself included (from il_)
         labelListList cellCells_;
+
+        //- Gap between the bounding boxes of each cell and its cellCells_
+        List<scalarList> cellCellGaps_;
 
         //- Wall faces of the mesh
         List<stepCollisions::wallFace> walls_;

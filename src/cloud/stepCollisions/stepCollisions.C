@@ -38,40 +38,6 @@ Foam::stepCollisions::stepCollisions
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
 
-Foam::scalar Foam::stepCollisions::contactTime
-(
-    const vector& d,
-    const vector& w,
-    const scalar sigma
-)
-{
-    const scalar b = d & w;
-
-    if (!(b < 0))
-    {
-        return -1;
-    }
-
-    const scalar c = magSqr(d) - sqr(sigma);
-
-    if (c <= 0)
-    {
-        return 0;
-    }
-
-    const scalar a = magSqr(w);
-    const scalar disc = sqr(b) - a*c;
-
-    if (disc < 0)
-    {
-        return -1;
-    }
-
-    // The smaller root, in the form that does not cancel
-    return c/(-b + sqrt(disc));
-}
-
-
 Foam::scalar Foam::stepCollisions::wallContactTime
 (
     const scalar h,
@@ -115,12 +81,6 @@ bool Foam::stepCollisions::withinFace
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-Foam::point Foam::stepCollisions::positionAt(const label i, const scalar t) const
-{
-    return spheres_[i].x + spheres_[i].U*(t - tLast_[i]);
-}
-
 
 void Foam::stepCollisions::resolve(label& i, vector& shift) const
 {

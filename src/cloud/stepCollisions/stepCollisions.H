@@ -208,7 +208,10 @@ private:
     // Private Member Functions
 
         //- Position of sphere i at time t
-        point positionAt(const label i, const scalar t) const;
+        point positionAt(const label i, const scalar t) const
+        {
+            return spheres_[i].x + spheres_[i].U*(t - tLast_[i]);
+        }
 
         //- Follow successors to the live sphere, adding their shifts
         void resolve(label& i, vector& shift) const;
@@ -255,12 +258,38 @@ public:
         //- Time at which spheres at separation d (centre 1 to centre 2)
         //  with relative velocity w = U2 - U1 come to centre distance sigma
         //  while approaching; 0 if they overlap and approach, -1 if never.
+        //  Inline: it is the test of every candidate pair.
         static scalar contactTime
         (
             const vector& d,
             const vector& w,
             const scalar sigma
-        );
+        )
+        {
+            const scalar b = d & w;
+
+            if (!(b < 0))
+            {
+                return -1;
+            }
+
+            const scalar c = magSqr(d) - sqr(sigma);
+
+            if (c <= 0)
+            {
+                return 0;
+            }
+
+            const scalar disc = sqr(b) - magSqr(w)*c;
+
+            if (disc < 0)
+            {
+                return -1;
+            }
+
+            // The smaller root, in the form that does not cancel
+            return c/(-b + sqrt(disc));
+        }
 
         //- Time at which a sphere of radius r whose centre is at signed
         //  height h over a wall plane (negative inside the domain) and moves
