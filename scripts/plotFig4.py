@@ -3,10 +3,10 @@
 
 Reads the Lagrangian output of tutorials/twoParticleCollision/classic (column
 A) and .../cohesive (column B) and draws, for each, three snapshots as rows:
-the last output time before the contact time t_c, the first after it, and
-the last output time. Each particle is a circle of its true size in the x-y
-plane, with an arrow for its velocity (its displacement over --arrow-time)
-from its rim, and a radius line showing its orientation.
+the output time nearest to t_c/2 (before the contact time t_c), the first
+after it, and the last output time. Each particle is a circle of its true
+size in the x-y plane, with an arrow for its velocity (its displacement over
+--arrow-time) from its rim, and a radius line showing its orientation.
 
 The orientation is the accumulated rotation angle about z of a radius that
 points along +x at t = 0. With no fluid torque the spin is constant between
@@ -121,7 +121,9 @@ def choose(snaps, tc, case, names=None):
             "%s: need output times before and after t_c = %.6g s (has %s to %s)"
             % (case, tc, snaps[0]["timeName"], snaps[-1]["timeName"])
         )
-    return [before[-1], after[0], snaps[-1]]
+    # "Before" about half-way to the contact, so that the pair is seen apart
+    first = min(before, key=lambda s: abs(s["time"] - tc / 2))
+    return [first, after[0], snaps[-1]]
 
 
 def angles(snap, snaps, tc):
