@@ -239,19 +239,6 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         }
     }
 
-    Map<label> wallOfFace(2*walls_.size());
-    label wallFacei = 0;
-    for (const polyPatch& patch : mesh.boundaryMesh())
-    {
-        if (isA<wallPolyPatch>(patch))
-        {
-            forAll(patch, i)
-            {
-                wallOfFace.insert(patch.start() + i, wallFacei++);
-            }
-        }
-    }
-
     const labelListList& dwfil = il_->dwfil();
     cellWalls_.setSize(mesh.nCells());
     forAll(dwfil, celli)
@@ -259,7 +246,7 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         cellWalls_[celli].setSize(dwfil[celli].size());
         forAll(dwfil[celli], i)
         {
-            cellWalls_[celli][i] = wallOfFace[dwfil[celli][i]];
+            cellWalls_[celli][i] = wallOfFace_[dwfil[celli][i]];
         }
     }
 }
@@ -337,6 +324,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     cellCells_(),
     cellCellGaps_(),
     walls_(),
+    wallOfFace_(),
     cellWalls_(),
     collisions_(0),
     bounces_(0),
@@ -369,6 +357,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
             forAll(patch, i)
             {
                 const label facei = patch.start() + i;
+                wallOfFace_.insert(facei, walls.size());
                 walls.append
                 (
                     stepCollisions::wallFace

@@ -137,6 +137,9 @@ private:
         //- Wall faces of the mesh
         List<stepCollisions::wallFace> walls_;
 
+        //- Index in walls_ of a wall face of the mesh
+        Map<label> wallOfFace_;
+
         //- Wall faces in range of each cell: indices into walls_
         labelListList cellWalls_;
 
