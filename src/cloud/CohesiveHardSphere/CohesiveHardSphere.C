@@ -14,123 +14,27 @@ License
 // * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * * //
 
 template<class CloudType>
-class Foam::CohesiveHardSphere<CloudType>::cellNeighbours
+class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
 :
-    public stepCollisions::neighbourSource
+    public stepCollisions::wallSource
 {
-    const labelListList& cellCells_;
-    const List<scalarList>& cellCellGaps_;
-    const labelList& cellStart_;
     const labelList& cellOf_;
-    const labelListList& rilInverse_;
-    const labelList& imageStart_;
-    const labelList& imageIndex_;
-    const List<vector>& imageShift_;
     const labelListList& cellWalls_;
     const List<stepCollisions::wallFace>& walls_;
 
-    //- Bounds of the particles' velocities in each cell
-    const List<vector>& UMin_;
-    const List<vector>& UMax_;
-
-    //- Largest radius, and the step
-    const scalar rMax_;
-    const scalar deltaT_;
-
-    //- Whether particles of cells celli and cellj, gap apart, can meet
-    bool inReach(const label celli, const label cellj, const scalar gap) const
-    {
-        // Largest relative velocity of a particle of one and one of the other
-        const vector dU
-        (
-            max(UMax_[celli] - UMin_[cellj], UMax_[cellj] - UMin_[celli])
-        );
-        // Contact plus the relative path, doubled for changed paths
-        return gap <= 2*rMax_ + 2*mag(dU)*deltaT_;
-    }
-
 public:
 
-    cellNeighbours
+    cellWallFaces
     (
-        const labelListList& cellCells,
-        const List<scalarList>& cellCellGaps,
-        const labelList& cellStart,
         const labelList& cellOf,
-        const labelListList& rilInverse,
-        const labelList& imageStart,
-        const labelList& imageIndex,
-        const List<vector>& imageShift,
         const labelListList& cellWalls,
-        const List<stepCollisions::wallFace>& walls,
-        const List<vector>& UMin,
-        const List<vector>& UMax,
-        const scalar rMax,
-        const scalar deltaT
+        const List<stepCollisions::wallFace>& walls
     )
     :
-        cellCells_(cellCells),
-        cellCellGaps_(cellCellGaps),
-        cellStart_(cellStart),
         cellOf_(cellOf),
-        rilInverse_(rilInverse),
-        imageStart_(imageStart),
-        imageIndex_(imageIndex),
-        imageShift_(imageShift),
         cellWalls_(cellWalls),
-        walls_(walls),
-        UMin_(UMin),
-        UMax_(UMax),
-        rMax_(rMax),
-        deltaT_(deltaT)
+        walls_(walls)
     {}
-
-    virtual void neighbours
-    (
-        const label i,
-        DynamicList<stepCollisions::neighbour>& nbrs
-    ) const
-    {
-        const label celli = cellOf_[i];
-        const labelList& cells = cellCells_[celli];
-
-        forAll(cells, k)
-        {
-            const label cellj = cells[k];
-            if
-            (
-                cellStart_[cellj] == cellStart_[cellj + 1]
-             || !inReach(celli, cellj, cellCellGaps_[celli][k])
-            )
-            {
-                continue;
-            }
-            for (label j = cellStart_[cellj]; j < cellStart_[cellj + 1]; ++j)
-            {
-                if (j != i)
-                {
-                    nbrs.append(stepCollisions::neighbour{j, Zero});
-                }
-            }
-        }
-
-        // Periodic (and, later, processor) images referred into range
-        for (const label refCelli : rilInverse_[celli])
-        {
-            for
-            (
-                label k = imageStart_[refCelli];
-                k < imageStart_[refCelli + 1];
-                ++k
-            )
-            {
-                nbrs.append
-                (
-                    stepCollisions::neighbour{imageIndex_[k], imageShift_[k]}
-                );
-            }
-        }
-    }
 
     virtual void wallFaces(const label i, DynamicList<label>& faces) const
     {
@@ -205,39 +109,6 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())
     );
     range_ = range;
-
-    // dil holds each pair of cells once, under the lower index
-    const labelListList& dil = il_->dil();
-    List<DynamicList<label>> cellCells(mesh.nCells());
-    forAll(dil, celli)
-    {
-        cellCells[celli].append(celli);
-        for (const label cellj : dil[celli])
-        {
-            cellCells[celli].append(cellj);
-            cellCells[cellj].append(celli);
-        }
-    }
-    cellCells_.setSize(mesh.nCells());
-    cellCellGaps_.setSize(mesh.nCells());
-    List<boundBox> cellBbs(mesh.nCells());
-    forAll(cellBbs, celli)
-    {
-        cellBbs[celli] = boundBox(mesh.points(), mesh.cellPoints()[celli], false);
-    }
-    forAll(cellCells, celli)
-    {
-        cellCells_[celli].transfer(cellCells[celli]);
-
-        const boundBox& a = cellBbs[celli];
-        scalarList& gaps = cellCellGaps_[celli];
-        gaps.setSize(cellCells_[celli].size());
-        forAll(gaps, k)
-        {
-            const boundBox& b = cellBbs[cellCells_[celli][k]];
-            gaps[k] = mag(max(max(b.min() - a.max(), a.min() - b.max()), vector::zero));
-        }
-    }
 
     const labelListList& dwfil = il_->dwfil();
     cellWalls_.setSize(mesh.nCells());
@@ -321,8 +192,6 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     injector_(owner, locator_),
     il_(),
     range_(0),
-    cellCells_(),
-    cellCellGaps_(),
     walls_(),
     wallOfFace_(),
     cellWalls_(),
@@ -429,15 +298,13 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     scalar rMax = 0;
     scalar UMax = 0;
-    List<vector> cellUMin(mesh.nCells(), vector::max);
-    List<vector> cellUMax(mesh.nCells(), vector::min);
     label i = 0;
     forAll(occupancy, celli)
     {
         cellStart[celli] = i;
         for (parcelType* pPtr : occupancy[celli])
         {
-            const parcelType& p = *pPtr;
+            parcelType& p = *pPtr;
             checkParcel(p);
 
             stepCollisions::sphere& s = spheres[i];
@@ -453,8 +320,6 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
             rMax = max(rMax, s.r);
             UMax = max(UMax, mag(s.U));
-            cellUMin[celli] = min(cellUMin[celli], s.U);
-            cellUMax[celli] = max(cellUMax[celli], s.U);
             ++i;
         }
     }
@@ -472,72 +337,62 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     const scalar range = 2*rMax + 4*UMax*dt;
     if (n && (!il_.valid() || range > range_))
     {
-        buildInteractionLists(1.5*range);
+        // Particles pick up the fluid's speed: allow for it at once rather
+        // than rebuild as they do
+        const scalar UFluid = gMax(mag(cloud.U())().primitiveField());
+        buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    // Referred images are known by identity: only meshes with cyclic (or
-    // processor) neighbours need the look-up
-    HashTable<label, labelPair, labelPair::Hash<>> indexOf;
+    // Periodic images of the particles near cyclic patches, referred by
+    // il_ and known by identity among the particles of the cells it sends
+    DynamicList<stepCollisions::image> images;
     if (il_.valid() && il_->ril().size())
     {
-        indexOf.resize(2*n);
-        forAll(parcels, i)
+        const globalIndexAndTransform& transforms =
+            mesh.globalData().globalTransforms();
+
+        // origId -> index of this processor's particles in the cells sent
+        Map<label> indexOf;
+        for
+        (
+            const labelPair& ciat
+          : il_->cellIndexAndTransformToDistribute()
+        )
         {
-            const parcelType& p = *parcels[i];
-            indexOf.insert(labelPair(p.origProc(), p.origId()), i);
+            const label celli = transforms.index(ciat);
+            for (label j = cellStart[celli]; j < cellStart[celli + 1]; ++j)
+            {
+                if (parcels[j]->origProc() == Pstream::myProcNo())
+                {
+                    indexOf.set(parcels[j]->origId(), j);
+                }
+            }
         }
-    }
 
-    labelList imageStart(1, label(0));
-    DynamicList<label> imageIndex;
-    DynamicList<vector> imageShift;
-
-    if (il_.valid())
-    {
         PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
         const label startOfRequests = Pstream::nRequests();
         il_->sendReferredData(occupancy, pBufs);
         il_->receiveReferredData(pBufs, startOfRequests);
 
-        const List<IDLList<parcelType>>& referred = il_->referredParticles();
-        imageStart.setSize(referred.size() + 1);
-        forAll(referred, refCelli)
+        for (const IDLList<parcelType>& refCell : il_->referredParticles())
         {
-            imageStart[refCelli] = imageIndex.size();
-            for (const parcelType& q : referred[refCelli])
+            for (const parcelType& q : refCell)
             {
-                const label j =
-                    indexOf.lookup(labelPair(q.origProc(), q.origId()), -1);
-                if (j >= 0)
+                const label j = indexOf.lookup(q.origId(), -1);
+                if (j >= 0 && q.origProc() == Pstream::myProcNo())
                 {
-                    imageIndex.append(j);
-                    imageShift.append(q.position() - xEnd[j]);
+                    images.append
+                    (
+                        stepCollisions::image{j, q.position() - xEnd[j]}
+                    );
                 }
             }
         }
-        imageStart.last() = imageIndex.size();
     }
 
-    const labelListList noLists(mesh.nCells());
-    const cellNeighbours source
-    (
-        cellCells_,
-        cellCellGaps_,
-        cellStart,
-        cellOf,
-        il_.valid() ? il_->rilInverse() : noLists,
-        imageStart,
-        imageIndex,
-        imageShift,
-        cellWalls_,
-        walls_,
-        cellUMin,
-        cellUMax,
-        rMax,
-        dt
-    );
+    const cellWallFaces source(cellOf, cellWalls_, walls_);
 
-    stepCollisions step(law_, source, dt, spheres);
+    stepCollisions step(law_, source, dt, spheres, images);
     step.run();
 
     // Particles that collided: new velocity and spin, and where their new

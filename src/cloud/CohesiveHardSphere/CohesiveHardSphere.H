@@ -107,8 +107,8 @@ private:
 
     // Private data types
 
-        //- Neighbours of the step's particles from the cell structure
-        class cellNeighbours;
+        //- Wall faces near the step's particles, from the cell structure
+        class cellWallFaces;
 
 
     // Private data
@@ -127,12 +127,6 @@ private:
 
         //- The range il_ was built for [m]
         scalar range_;
-
-        //- Cells in range of each cell, itself included (from il_)
-        labelListList cellCells_;
-
-        //- Gap between the bounding boxes of each cell and its cellCells_
-        List<scalarList> cellCellGaps_;
 
         //- Wall faces of the mesh
         List<stepCollisions::wallFace> walls_;

@@ -13,9 +13,10 @@ License
 Foam::stepCollisions::stepCollisions
 (
     const cohesiveHardSphereLaw& law,
-    const neighbourSource& source,
+    const wallSource& source,
     const scalar deltaT,
-    const UList<sphere>& start
+    const UList<sphere>& start,
+    const UList<image>& images
 )
 :
     law_(law),
@@ -32,8 +33,51 @@ Foam::stepCollisions::stepCollisions
     parentShift_(start.size(), Zero),
     host_(identity(start.size())),
     lastPartner_(start.size(), label(-1)),
-    lastTime_(start.size(), scalar(-1))
-{}
+    lastTime_(start.size(), scalar(-1)),
+    items_(),
+    imageShifts_(start.size()),
+    grid_(startBoxes(start, images, deltaT))
+{
+    items_.setSize(start.size() + images.size());
+    forAll(start, i)
+    {
+        items_[i] = image{i, Zero};
+    }
+    forAll(images, k)
+    {
+        items_[nStart_ + k] = images[k];
+        imageShifts_[images[k].index].append(images[k].shift);
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+Foam::List<Foam::boundBox> Foam::stepCollisions::startBoxes
+(
+    const UList<sphere>& start,
+    const UList<image>& images,
+    const scalar deltaT
+)
+{
+    List<boundBox> boxes(start.size() + images.size());
+
+    forAll(start, i)
+    {
+        const sphere& s = start[i];
+        const point x1(s.x + s.U*deltaT);
+        const vector r(s.r, s.r, s.r);
+        boxes[i] = boundBox(min(s.x, x1) - r, max(s.x, x1) + r);
+    }
+    forAll(images, k)
+    {
+        const boundBox& bb = boxes[images[k].index];
+        boxes[start.size() + k] =
+            boundBox(bb.min() + images[k].shift, bb.max() + images[k].shift);
+    }
+
+    return boxes;
+}
 
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
@@ -80,8 +124,6 @@ bool Foam::stepCollisions::withinFace
 }
 
 
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
 void Foam::stepCollisions::resolve(label& i, vector& shift) const
 {
     while (successor_[i] >= 0)
@@ -92,51 +134,62 @@ void Foam::stepCollisions::resolve(label& i, vector& shift) const
 }
 
 
+Foam::boundBox Foam::stepCollisions::pathBox
+(
+    const label i,
+    const scalar t
+) const
+{
+    const point x0(positionAt(i, t));
+    const point x1(positionAt(i, deltaT_));
+    const scalar r = spheres_[i].r;
+    const vector rr(r, r, r);
+    return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+}
+
+
 void Foam::stepCollisions::neighboursOf
 (
     const label i,
-    DynamicList<neighbour>& nbrs
+    const scalar t,
+    DynamicList<image>& nbrs
 ) const
 {
     nbrs.clear();
 
-    // The given spheres behind i, with the shift of each one's frame in i's
-    DynamicList<Tuple2<label, vector>> origins;
-    DynamicList<Tuple2<label, vector>> pending;
-    pending.append(Tuple2<label, vector>(i, Zero));
-
+    // Where sphere i is seen: itself and the images of the given spheres
+    // behind it (an agglomerate's parents), each by its shift
+    DynamicList<vector> shifts(1, Zero);
+    DynamicList<label> pending(1, i);
     while (pending.size())
     {
-        const Tuple2<label, vector> s(pending.remove());
-        const label j = s.first();
-
+        const label j = pending.remove();
         if (j < nStart_)
         {
-            origins.append(s);
+            for (const vector& s : imageShifts_[j])
+            {
+                if (!shifts.found(s))
+                {
+                    shifts.append(s);
+                }
+            }
         }
         else
         {
-            pending.append(Tuple2<label, vector>(parents_[j].first(), s.second()));
-            pending.append
-            (
-                Tuple2<label, vector>
-                (
-                    parents_[j].second(),
-                    s.second() + parentShift_[j]
-                )
-            );
+            pending.append(parents_[j].first());
+            pending.append(parents_[j].second());
         }
     }
 
-    DynamicList<neighbour> raw;
-    for (const Tuple2<label, vector>& o : origins)
+    const boundBox box(pathBox(i, t));
+    DynamicList<label> found;
+    for (const vector& s : shifts)
     {
-        raw.clear();
-        source_.neighbours(o.first(), raw);
+        grid_.overlapping(boundBox(box.min() + s, box.max() + s), found);
 
-        for (neighbour nbr : raw)
+        for (const label p : found)
         {
-            nbr.shift += o.second();
+            image nbr{items_[p].index, items_[p].shift - s};
             resolve(nbr.index, nbr.shift);
             if (nbr.index != i)
             {
@@ -223,10 +276,14 @@ void Foam::stepCollisions::queueWall
 
 void Foam::stepCollisions::queueAll(const label i, const scalar t)
 {
-    DynamicList<neighbour> nbrs;
-    neighboursOf(i, nbrs);
+    // The new path joins the grid, for the spheres that look later
+    items_.append(image{i, Zero});
+    grid_.add(pathBox(i, t));
 
-    for (const neighbour& nbr : nbrs)
+    DynamicList<image> nbrs;
+    neighboursOf(i, t, nbrs);
+
+    for (const image& nbr : nbrs)
     {
         queuePair(i, nbr.index, nbr.shift, t);
     }
@@ -361,23 +418,23 @@ void Foam::stepCollisions::collideWall(const event& ev)
 
 void Foam::stepCollisions::run()
 {
-    DynamicList<neighbour> nbrs;
-    DynamicList<label> faces;
-
-    for (label i = 0; i < nStart_; ++i)
-    {
-        // Both orders are queued when both lists hold the pair; the second
-        // is stale once the first has been collided
-        nbrs.clear();
-        source_.neighbours(i, nbrs);
-        for (const neighbour& nbr : nbrs)
+    // Pairs of a sphere with a sphere or an image (items after the given
+    // spheres); a pair of two images repeats a pair with one of them
+    grid_.forAllOverlapping
+    (
+        [this](const label p, const label q)
         {
-            if (nbr.index != i)
+            const image& b = items_[q];
+            if (p < nStart_ && b.index != p)
             {
-                queuePair(i, nbr.index, nbr.shift, 0);
+                queuePair(p, b.index, b.shift, 0);
             }
         }
+    );
 
+    DynamicList<label> faces;
+    for (label i = 0; i < nStart_; ++i)
+    {
         faces.clear();
         source_.wallFaces(i, faces);
         for (const label w : faces)

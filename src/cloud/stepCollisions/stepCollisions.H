@@ -19,14 +19,18 @@ Description
     contacts are solved again, and so on to the end of the step. A sphere
     may therefore collide several times in one step, also with an
     agglomerate formed earlier in the step, and no contact is missed however
-    far the spheres move per step, provided the neighbourSource lists every
-    sphere that can come within reach.
+    far the spheres move per step.
 
-    Positions are kept in frames: a neighbour (index, shift) of sphere a is
-    seen from a at x_index + shift (a periodic image for a shift across a
-    cyclic patch). An agglomerate lives in the frame of its first parent;
-    references to a parent are redirected to it, so neighbour lists made at
-    the start of the step stay valid.
+    Candidates come from a sweptBoxGrid of the boxes the spheres sweep in
+    the step; a sphere whose path changes adds its new box, so a path bent
+    by a collision meets every sphere it can reach.
+
+    Positions are kept in frames: an image (index, shift) of a sphere is the
+    sphere seen at x_index + shift (a periodic image across a cyclic patch);
+    images given at the start are in the grid like spheres, and a sphere
+    with images also looks for partners around them. An agglomerate lives
+    in the frame of its first parent; references to a parent are redirected
+    to it.
 
     Walls are planes of wall faces: a sphere hits a wall face when its
     surface (not its centre) reaches the face's plane at a point within the
@@ -47,9 +51,9 @@ SourceFiles
 #define stepCollisions_H
 
 #include "cohesiveHardSphereLaw.H"
+#include "sweptBoxGrid.H"
 #include "DynamicList.H"
 #include "pointField.H"
-#include "Tuple2.H"
 
 #include <queue>
 #include <vector>
@@ -71,8 +75,8 @@ public:
 
         typedef cohesiveHardSphereLaw::sphere sphere;
 
-        //- A potential partner, seen at the partner's position plus shift
-        struct neighbour
+        //- A sphere seen at its position plus shift
+        struct image
         {
             label index;
             vector shift;
@@ -89,20 +93,12 @@ public:
             pointField points;
         };
 
-        //- Who may touch whom: supplied by the cloud (or a test)
-        class neighbourSource
+        //- Walls a sphere may touch: supplied by the cloud (or a test)
+        class wallSource
         {
         public:
 
-            virtual ~neighbourSource() = default;
-
-            //- Spheres that sphere i (of those given at the start) may touch
-            //  within the step
-            virtual void neighbours
-            (
-                const label i,
-                DynamicList<neighbour>& nbrs
-            ) const = 0;
+            virtual ~wallSource() = default;
 
             //- Wall faces (indices into walls()) sphere i may touch
             virtual void wallFaces
@@ -166,7 +162,7 @@ private:
 
         const cohesiveHardSphereLaw& law_;
 
-        const neighbourSource& source_;
+        const wallSource& source_;
 
         //- Step length [s]
         const scalar deltaT_;
@@ -199,6 +195,16 @@ private:
         DynamicList<label> lastPartner_;
         DynamicList<scalar> lastTime_;
 
+        //- Items of the grid: the given spheres, their images, then the
+        //  spheres whose paths changed
+        DynamicList<image> items_;
+
+        //- Shifts of the images of each given sphere
+        List<DynamicList<vector>> imageShifts_;
+
+        //- Broad phase over the items' swept boxes
+        sweptBoxGrid grid_;
+
         std::priority_queue<event, std::vector<event>, std::greater<event>>
             queue_;
 
@@ -216,8 +222,25 @@ private:
         //- Follow successors to the live sphere, adding their shifts
         void resolve(label& i, vector& shift) const;
 
-        //- The live neighbours of sphere i (given or made in the step)
-        void neighboursOf(const label i, DynamicList<neighbour>& nbrs) const;
+        //- Box that sphere i sweeps from time t to the end of the step
+        boundBox pathBox(const label i, const scalar t) const;
+
+        //- Boxes of the given spheres and their images
+        static List<boundBox> startBoxes
+        (
+            const UList<sphere>& start,
+            const UList<image>& images,
+            const scalar deltaT
+        );
+
+        //- The live spheres that sphere i may meet from time t on (given or
+        //  made in the step)
+        void neighboursOf
+        (
+            const label i,
+            const scalar t,
+            DynamicList<image>& nbrs
+        ) const;
 
         //- Queue the next contact of i with b seen at x_b + shift, from t
         void queuePair
@@ -243,13 +266,15 @@ public:
 
     // Constructors
 
-        //- Construct for the spheres at the start of the step
+        //- Construct for the spheres at the start of the step and the
+        //  images of some of them
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
-            const neighbourSource& source,
+            const wallSource& source,
             const scalar deltaT,
-            const UList<sphere>& start
+            const UList<sphere>& start,
+            const UList<image>& images
         );
 
 

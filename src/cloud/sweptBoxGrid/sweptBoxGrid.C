@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "sweptBoxGrid.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::sweptBoxGrid::sweptBoxGrid(const UList<boundBox>& boxes)
+:
+    boxes_(boxes),
+    origin_(Zero),
+    invBinSize_(1),
+    nBins_(1, 1, 1),
+    binStart_(2, label(0)),
+    binItems_(),
+    added_(),
+    stamp_(boxes.size(), label(-1)),
+    query_(0)
+{
+    const label nGiven = boxes.size();
+    if (!nGiven)
+    {
+        return;
+    }
+
+    boundBox all(boxes[0]);
+    scalar sumSide = 0;
+    for (const boundBox& bb : boxes)
+    {
+        all.add(bb);
+        sumSide += cmptMax(bb.span());
+    }
+
+    origin_ = all.min();
+    scalar binSize = max(2*sumSide/nGiven, VSMALL);
+
+    // Bins in each direction for a bin size, one in directions of no extent
+    const vector span(all.span());
+    auto binsFor = [&span](const scalar h)
+    {
+        return labelVector
+        (
+            max(label(1), label(std::ceil(span.x()/h))),
+            max(label(1), label(std::ceil(span.y()/h))),
+            max(label(1), label(std::ceil(span.z()/h)))
+        );
+    };
+
+    // Grow the bins until there are at most four per box, scaling by the
+    // excess in the directions that have more than one bin
+    const scalar maxBins = 4*scalar(nGiven) + 8;
+    for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
+    {
+        const scalar n =
+            scalar(nBins_.x())*scalar(nBins_.y())*scalar(nBins_.z());
+        if (n <= maxBins)
+        {
+            break;
+        }
+        label dims = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            dims += (nBins_[d] > 1);
+        }
+        binSize *= 1.01*std::pow(n/maxBins, 1.0/max(dims, label(1)));
+    }
+
+    invBinSize_ = 1/binSize;
+    const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
+
+    // Counting sort of the items into the bins they cover
+    labelList count(nBins + 1, label(0));
+    for (const boundBox& bb : boxes)
+    {
+        forAllBins(bb, [&count](const label b) { ++count[b + 1]; });
+    }
+
+    binStart_.setSize(nBins + 1);
+    binStart_[0] = 0;
+    for (label b = 0; b < nBins; ++b)
+    {
+        binStart_[b + 1] = binStart_[b] + count[b + 1];
+    }
+
+    binItems_.setSize(binStart_[nBins]);
+    labelList fill(SubList<label>(binStart_, nBins));
+    forAll(boxes, p)
+    {
+        forAllBins(boxes[p], [&](const label b) { binItems_[fill[b]++] = p; });
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::sweptBoxGrid::binRange
+(
+    const boundBox& box,
+    labelVector& lo,
+    labelVector& hi
+) const
+{
+    // Clamped before truncation (the floor, once not negative)
+    for (direction d = 0; d < 3; ++d)
+    {
+        const scalar n = nBins_[d] - 1;
+        const scalar o = origin_[d];
+        lo[d] = label(min(max((box.min()[d] - o)*invBinSize_, scalar(0)), n));
+        hi[d] = label(min(max((box.max()[d] - o)*invBinSize_, scalar(0)), n));
+    }
+}
+
+
+Foam::label Foam::sweptBoxGrid::binOf(const point& p) const
+{
+    labelVector lo, hi;
+    binRange(boundBox(p, p), lo, hi);
+    return index(lo.x(), lo.y(), lo.z());
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::label Foam::sweptBoxGrid::add(const boundBox& box)
+{
+    const label p = boxes_.size();
+    boxes_.append(box);
+    stamp_.append(-1);
+
+    forAllBins(box, [&](const label b) { added_(b).append(p); });
+
+    return p;
+}
+
+
+void Foam::sweptBoxGrid::overlapping
+(
+    const boundBox& box,
+    DynamicList<label>& items
+) const
+{
+    items.clear();
+    ++query_;
+
+    auto meet = [&](const label p)
+    {
+        if (stamp_[p] != query_ && boxes_[p].overlaps(box))
+        {
+            stamp_[p] = query_;
+            items.append(p);
+        }
+    };
+
+    forAllBins
+    (
+        box,
+        [&](const label b)
+        {
+            for (label u = binStart_[b]; u < binStart_[b + 1]; ++u)
+            {
+                meet(binItems_[u]);
+            }
+            const auto iter = added_.cfind(b);
+            if (iter.found())
+            {
+                for (const label p : *iter)
+                {
+                    meet(p);
+                }
+            }
+        }
+    );
+}
+
+
+// ************************************************************************* //

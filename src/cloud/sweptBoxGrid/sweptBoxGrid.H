@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::sweptBoxGrid
+
+Description
+    Broad phase of the step's contacts: a uniform grid of bins over the
+    boxes that the spheres sweep in a step (path plus radius), so that only
+    spheres whose boxes overlap are tested.
+
+    The boxes given at construction are sorted into the bins at once
+    (counting sort, linear in their number); boxes of paths that change
+    within the step are added later, each into a list of its own bins.
+    The bin size follows the boxes (twice their mean largest side), and is
+    enlarged when the bins would outnumber four per box, so that memory and
+    time stay linear in the number of spheres for any spread of the
+    particles. A dimension the boxes do not extend in (the normal of a 2-D
+    case) has one bin. Boxes that reach outside the grid fall into its edge
+    bins.
+
+SourceFiles
+    sweptBoxGrid.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sweptBoxGrid_H
+#define sweptBoxGrid_H
+
+#include "boundBox.H"
+#include "labelVector.H"
+#include "DynamicList.H"
+#include "Map.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class sweptBoxGrid Declaration
+\*---------------------------------------------------------------------------*/
+
+class sweptBoxGrid
+{
+    // Private data
+
+        //- Box of each item: those given, then those added
+        DynamicList<boundBox> boxes_;
+
+        point origin_;
+
+        //- Inverse of the bins' side
+        scalar invBinSize_;
+
+        //- Bins in each direction
+        labelVector nBins_;
+
+        //- Items given, bin by bin: binItems_[binStart_[b] .. binStart_[b+1])
+        labelList binStart_;
+        labelList binItems_;
+
+        //- Items added, by bin
+        Map<DynamicList<label>> added_;
+
+        //- Last query that met each item (no item reported twice)
+        mutable DynamicList<label> stamp_;
+        mutable label query_;
+
+
+    // Private Member Functions
+
+        //- Lowest and highest bin (i, j, k) the box covers
+        void binRange
+        (
+            const boundBox& box,
+            labelVector& lo,
+            labelVector& hi
+        ) const;
+
+        //- Call op(bin) for every bin the box covers
+        template<class BinOp>
+        void forAllBins(const boundBox& box, const BinOp& op) const;
+
+        //- Bin of a point
+        label binOf(const point& p) const;
+
+        label index(const label i, const label j, const label k) const
+        {
+            return i + nBins_.x()*(j + nBins_.y()*k);
+        }
+
+
+public:
+
+    // Constructors
+
+        //- Construct for the given boxes
+        explicit sweptBoxGrid(const UList<boundBox>& boxes);
+
+
+    // Member Functions
+
+        //- Number of items, given and added
+        label size() const
+        {
+            return boxes_.size();
+        }
+
+        //- Add an item with this box; returns its index
+        label add(const boundBox& box);
+
+        //- Call pair(p, q) once for every pair p < q of given items whose
+        //  boxes overlap
+        template<class PairOp>
+        void forAllOverlapping(const PairOp& pair) const;
+
+        //- Items (given or added) whose boxes overlap the box, each once
+        void overlapping(const boundBox& box, DynamicList<label>& items) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "sweptBoxGridTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
