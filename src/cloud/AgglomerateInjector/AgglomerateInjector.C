@@ -15,11 +15,11 @@ template<class CloudType>
 Foam::AgglomerateInjector<CloudType>::AgglomerateInjector
 (
     CloudType& cloud,
-    const periodicLocator& locator
+    ParcelMover<CloudType>& mover
 )
 :
     cloud_(cloud),
-    locator_(locator)
+    mover_(mover)
 {}
 
 
@@ -30,22 +30,12 @@ typename Foam::AgglomerateInjector<CloudType>::parcelType&
 Foam::AgglomerateInjector<CloudType>::inject
 (
     const cohesiveHardSphereLaw::sphere& agglomerate,
-    const parcelType& parent
+    const parcelType& parent,
+    const vector& toCentre
 )
 {
-    point x(agglomerate.x);
-    label celli = locator_.locate(x);
-
-    if (celli < 0)
-    {
-        WarningInFunction
-            << "Agglomerate centre " << agglomerate.x << " is outside the mesh:"
-            << " placed at its parent's position " << parent.position() << endl;
-        x = parent.position();
-        celli = parent.cell();
-    }
-
-    parcelType* pPtr = new parcelType(cloud_.pMesh(), x, celli);
+    parcelType* pPtr =
+        new parcelType(cloud_.pMesh(), parent.position(), parent.cell());
     parcelType& p = *pPtr;
 
     const scalar d = 2*agglomerate.r;
@@ -62,6 +52,7 @@ Foam::AgglomerateInjector<CloudType>::inject
     p.angularMomentum() = p.momentOfInertia()*agglomerate.omega;
 
     cloud_.addParticle(pPtr);
+    mover_.add(p, toCentre);
 
     return p;
 }

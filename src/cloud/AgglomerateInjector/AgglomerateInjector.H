@@ -11,8 +11,9 @@ Class
 Description
     Puts the agglomerates of the cohesive hard-sphere model into a cloud
     (Kosinski & Hoffmann 2010, Section 7): each one as one new parcel of one
-    particle, at the pair's centre of mass (its image inside the mesh when
-    the pair straddles a cyclic patch), with the agglomerate's diameter,
+    particle, made at a parent's position and then moved to the pair's
+    centre of mass by a ParcelMover (across cyclic and processor patches
+    when the pair straddles one), with the agglomerate's diameter,
     velocity and spin, its density from its mass and volume, and the parcel
     type and age of a parent. Its spin is the agglomerate's (Eq. 23); as a
     sphere its angular momentum is then (2/5) M r_agg^2 omega_agg.
@@ -26,7 +27,7 @@ SourceFiles
 #define AgglomerateInjector_H
 
 #include "cohesiveHardSphereLaw.H"
-#include "periodicLocator.H"
+#include "ParcelMover.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -51,25 +52,25 @@ private:
 
         CloudType& cloud_;
 
-        const periodicLocator& locator_;
+        ParcelMover<CloudType>& mover_;
 
 
 public:
 
     // Constructors
 
-        AgglomerateInjector(CloudType& cloud, const periodicLocator& locator);
+        AgglomerateInjector(CloudType& cloud, ParcelMover<CloudType>& mover);
 
 
     // Member Functions
 
-        //- Add the agglomerate as a new parcel like parent, and return it.
-        //  Placed at the parent if its centre of mass cannot be located,
-        //  with a warning, so that no mass is lost.
+        //- Add the agglomerate as a new parcel like parent, at the parent's
+        //  position, to be moved by the mover to parent.position() + toCentre
         parcelType& inject
         (
             const cohesiveHardSphereLaw::sphere& agglomerate,
-            const parcelType& parent
+            const parcelType& parent,
+            const vector& toCentre
         );
 
         //- Remove a parent from the cloud

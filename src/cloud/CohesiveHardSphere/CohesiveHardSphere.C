@@ -18,6 +18,8 @@ class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
 :
     public stepCollisions::wallSource
 {
+    //- Spheres that are this processor's: halo spheres have no walls here
+    const label nOwned_;
     const labelList& cellOf_;
     const labelListList& cellWalls_;
     const List<stepCollisions::wallFace>& walls_;
@@ -26,11 +28,13 @@ public:
 
     cellWallFaces
     (
+        const label nOwned,
         const labelList& cellOf,
         const labelListList& cellWalls,
         const List<stepCollisions::wallFace>& walls
     )
     :
+        nOwned_(nOwned),
         cellOf_(cellOf),
         cellWalls_(cellWalls),
         walls_(walls)
@@ -38,7 +42,10 @@ public:
 
     virtual void wallFaces(const label i, DynamicList<label>& faces) const
     {
-        faces.append(cellWalls_[cellOf_[i]]);
+        if (i < nOwned_)
+        {
+            faces.append(cellWalls_[cellOf_[i]]);
+        }
     }
 
     virtual const List<stepCollisions::wallFace>& walls() const
@@ -55,14 +62,8 @@ void Foam::CohesiveHardSphere<CloudType>::checkCase() const
 {
     const CloudType& cloud = this->owner();
 
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
-            << " does not run in parallel yet: pairs that straddle processor"
-            << " boundaries would be missed. Run the case undecomposed."
-            << nl << exit(FatalError);
-    }
+    // Images are translations: periodicLocator refuses rotational cyclics
+    periodicLocator(cloud.mesh());
 
     if (!cloud.solution().transient())
     {
@@ -118,6 +119,87 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         forAll(dwfil[celli], i)
         {
             cellWalls_[celli][i] = wallOfFace_[dwfil[celli][i]];
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::referParticles
+(
+    const labelList& cellStart,
+    const UList<parcelType*>& parcels,
+    const UList<point>& xEnd,
+    DynamicList<labelPair>& keys,
+    DynamicList<stepCollisions::sphere>& spheres,
+    DynamicList<stepCollisions::image>& images
+)
+{
+    CloudType& cloud = this->owner();
+    const scalar dt = cloud.solution().trackTime();
+    const globalIndexAndTransform& transforms =
+        cloud.mesh().globalData().globalTransforms();
+
+    typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
+
+    // This processor's particles in the cells it refers, by key
+    keyTable localIndex;
+    for
+    (
+        const labelPair& ciat
+      : il_->cellIndexAndTransformToDistribute()
+    )
+    {
+        const label celli = transforms.index(ciat);
+        for (label j = cellStart[celli]; j < cellStart[celli + 1]; ++j)
+        {
+            localIndex.set(keys[j], j);
+        }
+    }
+
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    const label startOfRequests = Pstream::nRequests();
+    il_->sendReferredData(cloud.cellOccupancy(), pBufs);
+    il_->receiveReferredData(pBufs, startOfRequests);
+
+    // A referred particle is an image of one of this processor's, or of a
+    // halo sphere met before, or a new halo sphere
+    keyTable haloIndex;
+    for (const IDLList<parcelType>& refCell : il_->referredParticles())
+    {
+        for (const parcelType& q : refCell)
+        {
+            const labelPair key(q.origProc(), q.origId());
+            const point x(q.position());
+
+            label j = localIndex.lookup(key, -1);
+            if (j >= 0)
+            {
+                images.append(stepCollisions::image{j, x - xEnd[j]});
+                continue;
+            }
+
+            j = haloIndex.lookup(key, -1);
+            if (j >= 0)
+            {
+                const stepCollisions::sphere& s = spheres[j];
+                images.append(stepCollisions::image{j, x - (s.x + s.U*dt)});
+                continue;
+            }
+
+            haloIndex.insert(key, spheres.size());
+            keys.append(key);
+            spheres.append
+            (
+                stepCollisions::sphere
+                {
+                    q.mass(),
+                    0.5*q.d(),
+                    x - q.U()*dt,
+                    q.U(),
+                    q.angularMomentum()/q.momentOfInertia()
+                }
+            );
         }
     }
 }
@@ -188,8 +270,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     law_(this->coeffDict()),
-    locator_(owner.mesh()),
-    injector_(owner, locator_),
+    mover_(owner),
+    injector_(owner, mover_),
     il_(),
     range_(0),
     walls_(),
@@ -268,8 +350,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(cm),
     law_(cm.law_),
-    locator_(cm.owner().mesh()),
-    injector_(const_cast<CloudType&>(cm.owner()), locator_),
+    mover_(const_cast<CloudType&>(cm.owner())),
+    injector_(const_cast<CloudType&>(cm.owner()), mover_),
     file_(cm.file_)
 {
     NotImplemented;
@@ -333,9 +415,11 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     }
 
     // Reach within the step: contact plus both particles' paths, doubled
-    // for paths changed by collisions
+    // for paths changed by collisions; the same on every processor
+    reduce(rMax, maxOp<scalar>());
+    reduce(UMax, maxOp<scalar>());
     const scalar range = 2*rMax + 4*UMax*dt;
-    if (n && (!il_.valid() || range > range_))
+    if (rMax > 0 && (!il_.valid() || range > range_))
     {
         // Particles pick up the fluid's speed: allow for it at once rather
         // than rebuild as they do
@@ -343,62 +427,30 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    // Periodic images of the particles near cyclic patches, referred by
-    // il_ and known by identity among the particles of the cells it sends
-    DynamicList<stepCollisions::image> images;
-    if (il_.valid() && il_->ril().size())
+    // Keys over all processors; the spheres after this processor's are
+    // halo spheres, copies of the neighbouring processors' particles
+    DynamicList<labelPair> keys(n);
+    forAll(parcels, i)
     {
-        const globalIndexAndTransform& transforms =
-            mesh.globalData().globalTransforms();
+        keys.append(labelPair(parcels[i]->origProc(), parcels[i]->origId()));
+    }
+    DynamicList<stepCollisions::sphere> allSpheres(std::move(spheres));
+    DynamicList<stepCollisions::image> images;
 
-        // origId -> index of this processor's particles in the cells sent
-        Map<label> indexOf;
-        for
-        (
-            const labelPair& ciat
-          : il_->cellIndexAndTransformToDistribute()
-        )
-        {
-            const label celli = transforms.index(ciat);
-            for (label j = cellStart[celli]; j < cellStart[celli + 1]; ++j)
-            {
-                if (parcels[j]->origProc() == Pstream::myProcNo())
-                {
-                    indexOf.set(parcels[j]->origId(), j);
-                }
-            }
-        }
-
-        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
-        const label startOfRequests = Pstream::nRequests();
-        il_->sendReferredData(occupancy, pBufs);
-        il_->receiveReferredData(pBufs, startOfRequests);
-
-        for (const IDLList<parcelType>& refCell : il_->referredParticles())
-        {
-            for (const parcelType& q : refCell)
-            {
-                const label j = indexOf.lookup(q.origId(), -1);
-                if (j >= 0 && q.origProc() == Pstream::myProcNo())
-                {
-                    images.append
-                    (
-                        stepCollisions::image{j, q.position() - xEnd[j]}
-                    );
-                }
-            }
-        }
+    if (il_.valid() && (Pstream::parRun() || il_->ril().size()))
+    {
+        referParticles(cellStart, parcels, xEnd, keys, allSpheres, images);
     }
 
-    const cellWallFaces source(cellOf, cellWalls_, walls_);
+    const cellWallFaces source(n, cellOf, cellWalls_, walls_);
 
-    stepCollisions step(law_, source, dt, spheres, images);
+    stepCollisions step(law_, source, dt, allSpheres, keys, n, images);
     step.run();
 
-    // Particles that collided: new velocity and spin, and where their new
-    // paths end
+    // This processor's particles that collided: new velocity and spin, and
+    // moved to where their new paths end
     DynamicList<parcelType*> parents;
-    forAll(parcels, i)
+    for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels[i];
 
@@ -411,27 +463,23 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             const stepCollisions::sphere s(step.final(i));
             p.U() = s.U;
             p.angularMomentum() = p.momentOfInertia()*s.omega;
-
-            point x(s.x);
-            const label celli = locator_.locate(x);
-            if (celli >= 0)
-            {
-                p.relocate(x, celli);
-            }
-            else
-            {
-                WarningInFunction
-                    << "The new end position " << s.x << " of a parcel is"
-                    << " outside the mesh: left at " << xEnd[i] << endl;
-            }
+            mover_.add(p, s.x - xEnd[i]);
         }
     }
 
-    for (label k = n; k < step.size(); ++k)
+    // Agglomerates, each on the processor of its parent of the smallest key
+    for (label k = allSpheres.size(); k < step.size(); ++k)
     {
-        if (step.alive(k))
+        if (step.alive(k) && step.owned(k))
         {
-            injector_.inject(step.final(k), *parcels[step.host(k)]);
+            const stepCollisions::sphere s(step.final(k));
+            const stepCollisions::image o(step.origin(k));
+            injector_.inject
+            (
+                s,
+                *parcels[o.index],
+                s.x - (xEnd[o.index] + o.shift)
+            );
         }
     }
 
@@ -440,8 +488,16 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         injector_.remove(*pPtr);
     }
 
+    const label stopped = mover_.move();
+    if (stopped)
+    {
+        WarningInFunction
+            << stopped << " particles met a boundary while moved to the new"
+            << " ends of their paths, and stopped there" << endl;
+    }
+
     // Keep the occupancy true to the cloud (updateCellOccupancy is not ours)
-    if (step.size() > n)
+    if (parents.size() || Pstream::parRun())
     {
         for (DynamicList<parcelType*>& cellParcels : occupancy)
         {
@@ -453,7 +509,19 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         }
     }
 
-    writeCounts(step.stepCounts());
+    stepCollisions::counts counts(step.stepCounts());
+    for
+    (
+        label* count
+      : {&counts.collisions, &counts.bounces, &counts.agglomerations,
+         &counts.repeats, &counts.wallCollisions, &counts.overlapping,
+         &counts.capped}
+    )
+    {
+        reduce(*count, sumOp<label>());
+    }
+
+    writeCounts(counts);
 }
 
 

@@ -83,6 +83,7 @@ SourceFiles
 #include "stepCollisions.H"
 #include "periodicLocator.H"
 #include "AgglomerateInjector.H"
+#include "ParcelMover.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -116,8 +117,8 @@ private:
         //- The collision law
         const cohesiveHardSphereLaw law_;
 
-        //- Periodic images of points outside the mesh
-        const periodicLocator locator_;
+        //- Moves collided parcels and new agglomerates
+        ParcelMover<CloudType> mover_;
 
         //- Puts agglomerates into the cloud
         AgglomerateInjector<CloudType> injector_;
@@ -155,6 +156,18 @@ private:
 
         //- Build il_ and the lists from it for at least this range
         void buildInteractionLists(const scalar range);
+
+        //- Refer the particles near cyclic and processor patches: periodic
+        //  images of this processor's and halo spheres of the neighbours'
+        void referParticles
+        (
+            const labelList& cellStart,
+            const UList<parcelType*>& parcels,
+            const UList<point>& xEnd,
+            DynamicList<labelPair>& keys,
+            DynamicList<stepCollisions::sphere>& spheres,
+            DynamicList<stepCollisions::image>& images
+        );
 
         //- Stop on parcels of more than one particle
         void checkParcel(const parcelType& p) const;

@@ -16,6 +16,8 @@ Foam::stepCollisions::stepCollisions
     const wallSource& source,
     const scalar deltaT,
     const UList<sphere>& start,
+    const UList<labelPair>& keys,
+    const label nOwned,
     const UList<image>& images
 )
 :
@@ -32,12 +34,16 @@ Foam::stepCollisions::stepCollisions
     parents_(start.size(), labelPair(-1, -1)),
     parentShift_(start.size(), Zero),
     host_(identity(start.size())),
+    key_(keys),
+    owned_(start.size(), false),
     lastPartner_(start.size(), label(-1)),
     lastTime_(start.size(), scalar(-1)),
     items_(),
     imageShifts_(start.size()),
     grid_(startBoxes(start, images, deltaT))
 {
+    SubList<bool>(owned_, nOwned) = true;
+
     items_.setSize(start.size() + images.size());
     forAll(start, i)
     {
@@ -304,13 +310,17 @@ void Foam::stepCollisions::collidePair(const event& ev)
     const label b = ev.b;
     const scalar t = ev.time;
 
+    // The processor that owns the sphere of the smaller key counts
+    const label first = key_[a] < key_[b] ? a : b;
+    counts& counted = owned_[first] ? counts_ : uncounted_;
+
     if
     (
         nCollided_[a] >= maxCollisionsPerSphere
      || nCollided_[b] >= maxCollisionsPerSphere
     )
     {
-        ++counts_.capped;
+        ++counted.capped;
         return;
     }
 
@@ -321,22 +331,24 @@ void Foam::stepCollisions::collidePair(const event& ev)
 
     if (mag(p2.x - p1.x) < (1 - 1e-9)*(p1.r + p2.r))
     {
-        ++counts_.overlapping;
+        ++counted.overlapping;
     }
 
     const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
 
-    ++counts_.collisions;
-    counts_.repeats += result.repeats;
+    ++counted.collisions;
+    counted.repeats += result.repeats;
 
     if (result.agglomerated)
     {
-        ++counts_.agglomerations;
+        ++counted.agglomerations;
 
         // Copies first: append may move the lists' storage
         const label k = spheres_.size();
         const label host = host_[a];
         const label nCollided = max(nCollided_[a], nCollided_[b]) + 1;
+        const labelPair key(key_[first]);
+        const bool owned = owned_[first];
 
         spheres_.append(result.agglomerate);
         tLast_.append(t);
@@ -347,6 +359,8 @@ void Foam::stepCollisions::collidePair(const event& ev)
         parents_.append(labelPair(a, b));
         parentShift_.append(ev.shift);
         host_.append(host);
+        key_.append(key);
+        owned_.append(owned);
         lastPartner_.append(-1);
         lastTime_.append(-1);
 
@@ -361,7 +375,7 @@ void Foam::stepCollisions::collidePair(const event& ev)
         return;
     }
 
-    ++counts_.bounces;
+    ++counted.bounces;
 
     sphere& s1 = spheres_[a];
     s1.x = p1.x;
@@ -393,9 +407,11 @@ void Foam::stepCollisions::collideWall(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
+    counts& counted = owned_[a] ? counts_ : uncounted_;
+
     if (nCollided_[a] >= maxCollisionsPerSphere)
     {
-        ++counts_.capped;
+        ++counted.capped;
         return;
     }
 
@@ -408,7 +424,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
     tLast_[a] = t;
     ++version_[a];
     ++nCollided_[a];
-    ++counts_.wallCollisions;
+    ++counted.wallCollisions;
 
     queueAll(a, t);
 }
@@ -470,6 +486,36 @@ void Foam::stepCollisions::run()
             collidePair(ev);
         }
     }
+}
+
+
+Foam::stepCollisions::image Foam::stepCollisions::origin(const label i) const
+{
+    image best{i, Zero};
+    DynamicList<image> pending(1, best);
+
+    while (pending.size())
+    {
+        const image s(pending.remove());
+        if (s.index < nStart_)
+        {
+            if (best.index >= nStart_ || key_[s.index] < key_[best.index])
+            {
+                best = s;
+            }
+        }
+        else
+        {
+            const labelPair& parents = parents_[s.index];
+            pending.append(image{parents.first(), s.shift});
+            pending.append
+            (
+                image{parents.second(), s.shift + parentShift_[s.index]}
+            );
+        }
+    }
+
+    return best;
 }
 
 

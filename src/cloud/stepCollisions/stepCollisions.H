@@ -37,6 +37,13 @@ Description
     face polygon, widened by the sphere's radius; it rebounds smoothly with
     restitution 1, keeping its spin (Kosinski & Hoffmann, Section 7).
 
+    In a decomposed run the given spheres are this processor's and, after
+    them, copies of its neighbours' (halo spheres), which collide alike.
+    Each sphere carries a key unique over all processors (origProc,
+    origId); an event is counted on the processor that owns the sphere of
+    the smaller key (an agglomerate has the smallest key of its parents),
+    so that a pair across a processor boundary is counted once.
+
     Pairs that overlap when found are collided at once if approaching, and
     left to separate otherwise; likewise a sphere overlapping a wall. No
     sphere collides more than maxCollisionsPerSphere times in a step: the
@@ -190,6 +197,10 @@ private:
         //- The given sphere whose frame and walls a sphere uses
         DynamicList<label> host_;
 
+        //- Key of each sphere, and whether this processor owns it
+        DynamicList<labelPair> key_;
+        DynamicList<bool> owned_;
+
         //- The last partner and time of each sphere (no re-collision of a
         //  pair the law left approaching, as with agglomeration off)
         DynamicList<label> lastPartner_;
@@ -208,7 +219,9 @@ private:
         std::priority_queue<event, std::vector<event>, std::greater<event>>
             queue_;
 
+        //- Counts of this processor's events, and of those another counts
         counts counts_;
+        counts uncounted_;
 
 
     // Private Member Functions
@@ -266,14 +279,17 @@ public:
 
     // Constructors
 
-        //- Construct for the spheres at the start of the step and the
-        //  images of some of them
+        //- Construct for the spheres at the start of the step, their keys,
+        //  the images of some of them; the first nOwned are this
+        //  processor's
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
             const wallSource& source,
             const scalar deltaT,
             const UList<sphere>& start,
+            const UList<labelPair>& keys,
+            const label nOwned,
             const UList<image>& images
         );
 
@@ -358,11 +374,16 @@ public:
             return version_[i] > 0;
         }
 
-        //- The given sphere whose frame sphere i uses
-        label host(const label i) const
+        //- Whether this processor owns sphere i (given spheres: the first
+        //  nOwned; an agglomerate: with its parent of the smaller key)
+        bool owned(const label i) const
         {
-            return host_[i];
+            return owned_[i];
         }
+
+        //- The given sphere of the smallest key behind sphere i, and the
+        //  shift of its frame in i's frame
+        image origin(const label i) const;
 
         const counts& stepCounts() const
         {
