@@ -330,21 +330,48 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
     }
 
 
-def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600):
-    """Run blockMesh and the solver in ``directory``, logs in log.<application>.
+def decompose(directory, ranks):
+    """Split the case in ``ranks`` slabs across x (decomposePar, simple), the
+    initial cloud with it."""
+    with open(os.path.join(directory, "system", "decomposeParDict"), "w") as fh:
+        fh.write(_BANNER % ("dictionary", "system", "decomposeParDict"))
+        fh.write("numberOfSubdomains %d;\nmethod simple;\n"
+                 "coeffs\n{\n    n (%d 1 1);\n}\n" % (ranks, ranks))
+        fh.write(_FOOT)
+    _run(directory, ["decomposePar", "-force"], "decomposePar")
+    # decomposePar writes the processors' clouds as barycentric coordinates
+    # but copies the cloudProperties that announced global positions
+    for proc in range(ranks):
+        props = os.path.join(directory, "processor%d" % proc, "0", "uniform",
+                             "lagrangian", "kinematicCloud", "cloudProperties")
+        _set_entries(props, {"geometry": "coordinates"})
+
+
+def _run(directory, command, name, timeout=600):
+    log = os.path.join(directory, "log." + name)
+    with open(log, "w") as fh:
+        rc = subprocess.call(command + ["-case", directory], stdout=fh,
+                             stderr=subprocess.STDOUT, timeout=timeout)
+    if rc != 0:
+        with open(log) as fh:
+            tail = "".join(fh.readlines()[-30:])
+        raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (name, rc, directory, tail))
+
+
+def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, ranks=1):
+    """Run blockMesh and the solver in ``directory``, logs in log.<application>;
+    with ranks > 1 decomposed (decompose), by mpirun, then reconstructPar.
 
     Needs the OpenFOAM environment (source scripts/env.sh). Raises
     RuntimeError, with the log's tail, when an application fails.
     """
-    for app in ("blockMesh", solver):
-        log = os.path.join(directory, "log." + app)
-        with open(log, "w") as fh:
-            rc = subprocess.call([app, "-case", directory], stdout=fh,
-                                 stderr=subprocess.STDOUT, timeout=timeout)
-        if rc != 0:
-            with open(log) as fh:
-                tail = "".join(fh.readlines()[-30:])
-            raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (app, rc, directory, tail))
+    _run(directory, ["blockMesh"], "blockMesh", timeout)
+    if ranks == 1:
+        _run(directory, [solver], solver, timeout)
+        return
+    decompose(directory, ranks)
+    _run(directory, ["mpirun", "-np", str(ranks), solver, "-parallel"], solver, timeout)
+    _run(directory, ["reconstructPar"], "reconstructPar", timeout)
 
 
 def main(argv=None):

@@ -1,7 +1,7 @@
 """collisionModel cohesiveHardSphere in OpenFOAM's cloud, case by case:
 the two-particle tutorial against the calculator, a periodic hard-disk gas
 against kinetic theory, agglomeration's bookkeeping, restarts, and the cases
-the model refuses.
+the model refuses. Decomposed runs: test_parallel.py.
 
 Tolerances: the tutorial's velocities and spins come from the same law in
 double precision, so they agree with the calculator to 1e-9 relative (and
@@ -123,14 +123,15 @@ def elastic_coeffs(e=1.0):
 
 
 def gas_run(directory, coeffs, n=400, phi=0.2, u=0.05, dt_over=0.2, t_over=40, seed=1,
-            writes=4, **kw):
-    """A gas of n disks of 10 um, steps of dt_over d/u to t_over d/u."""
+            writes=4, ranks=1, **kw):
+    """A gas of n disks of 10 um, steps of dt_over d/u to t_over d/u, on
+    ranks processors."""
     dt = dt_over * D / u
     steps = int(round(t_over / dt_over))
     gas = hdg.make_case(str(directory), n=n, phi=phi, u_scale=u, seed=seed, coeffs=coeffs,
                         delta_t=dt, end_time=steps * dt,
                         write_interval=max(1, steps // writes), **kw)
-    hdg.run_case(gas["directory"])
+    hdg.run_case(gas["directory"], ranks=ranks)
     return gas
 
 
@@ -211,13 +212,9 @@ def agglomerating_gas(directory, end_steps=100):
                          omega_scale=1000)
 
 
-def test_agglomeration_conserves_mass_and_counts_parcels(tmp_path):
-    gas = agglomerating_gas(tmp_path / "agg")
-    hdg.run_case(gas["directory"])
-    dat = counters(gas["directory"])
-    assert np.all(np.diff(dat[:, 1:6], axis=0) >= 0)
-    assert np.all(dat[:, 3] <= dat[:, 1])
-    assert dat[-1, 3] > 100                       # it does agglomerate
+def assert_agglomeration_books(gas, dat):
+    """At every write of the gas: its initial mass (1e-12), N0 -
+    agglomerations parcels as counted, one particle each, all in the box."""
     m0 = gas["n"] * gas["mass"]
     L = gas["L"]
     for name in fl.cloud_times(gas["directory"]):
@@ -230,6 +227,16 @@ def test_agglomeration_conserves_mass_and_counts_parcels(tmp_path):
         assert np.all(cloud["nParticle"] == 1)
         x = cloud["positions"]
         assert np.all((x[:, :2] >= 0) & (x[:, :2] <= L))
+
+
+def test_agglomeration_conserves_mass_and_counts_parcels(tmp_path):
+    gas = agglomerating_gas(tmp_path / "agg")
+    hdg.run_case(gas["directory"])
+    dat = counters(gas["directory"])
+    assert np.all(np.diff(dat[:, 1:6], axis=0) >= 0)
+    assert np.all(dat[:, 3] <= dat[:, 1])
+    assert dat[-1, 3] > 100                       # it does agglomerate
+    assert_agglomeration_books(gas, dat)
 
 
 def test_restart_continues_the_same_counts(tmp_path):
@@ -276,19 +283,6 @@ def test_steady_cloud_is_refused(tmp_path):
     subprocess.run(["blockMesh"], cwd=gas["directory"], check=True, capture_output=True)
     msg = failing_run(gas["directory"], "icoUncoupledKinematicParcelFoam")
     assert "needs a transient cloud" in msg
-
-
-def test_decomposed_run_is_refused(tmp_path):
-    gas = hdg.make_case(str(tmp_path / "par"), n=20, phi=0.1, coeffs=elastic_coeffs(), seed=4)
-    with open(os.path.join(gas["directory"], "system", "decomposeParDict"), "w") as fh:
-        fh.write("FoamFile { version 2.0; format ascii; class dictionary;"
-                 " object decomposeParDict; }\nnumberOfSubdomains 2;\nmethod simple;\n"
-                 "coeffs { n (2 1 1); }\n")
-    subprocess.run(["blockMesh"], cwd=gas["directory"], check=True, capture_output=True)
-    subprocess.run(["decomposePar"], cwd=gas["directory"], check=True, capture_output=True)
-    msg = failing_run(gas["directory"], "mpirun", "-np", "2", "icoUncoupledKinematicParcelFoam",
-                      "-parallel")
-    assert "does not run in parallel yet" in msg
 
 
 # ------------------------------------------------------------------ walls

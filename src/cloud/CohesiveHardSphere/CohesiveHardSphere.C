@@ -217,7 +217,7 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
     repeats_ += step.repeats;
     wallCollisions_ += step.wallCollisions;
 
-    const label nParcels = this->owner().size();
+    const label nParcels = returnReduce(this->owner().size(), sumOp<label>());
 
     Info<< "    cohesiveHardSphere: " << step.collisions << " collisions ("
         << step.bounces << " bounces, " << step.agglomerations
