@@ -268,8 +268,9 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
     is Poiseuille's; particle mass is conserved to 1e-12 and the parcels are
     N0 - agglomerations at every write; the counters never decrease and
     agglomerations never exceed collisions; no particle is lost or outside
-    the channel; the figures are drawn from the run's own counters. A second
-    run keeps the flow."""
+    the channel; the figures are drawn from the run's own counters. The
+    particles decomposed on two processors give the same counters and
+    cloud. A further run keeps the flow."""
     dest = tutorial_copy(tmp_path)
     n0 = 5000
     options = ["-flowEndTime", "0.06", "-particles", str(n0), "-endTime", "0.001",
@@ -308,6 +309,23 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
     assert (dest / "particles.png").stat().st_size > 10000
     assert ("collisions %d, agglomerations %d" % (c["collisions"][-1], c["agglomerations"][-1])
             in proc.stdout)
+
+    # Decomposed in two slabs (the cyclic ends join them as well): the same
+    # counters and, reconstructed, the same cloud
+    serial = {name: fl.read_cloud(part, name) for name in times}
+    proc = subprocess.run(["./Allrun"] + options + ["-np", "2"], cwd=dest,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "developed before" in proc.stdout
+    c2 = pc.read_collisions(part)
+    for key in ("time", "collisions", "bounces", "agglomerations", "repeats", "parcels"):
+        np.testing.assert_array_equal(c2[key], c[key])
+    assert fl.cloud_times(part) == times
+    for name in times:
+        a, b = serial[name], fl.read_cloud(part, name)
+        rows = [np.column_stack([s["d"], s["positions"], s["U"]]) for s in (a, b)]
+        rows = [r[np.lexsort(r.T[::-1])] for r in rows]
+        np.testing.assert_allclose(rows[1], rows[0], rtol=1e-9, atol=1e-12)
 
     proc = subprocess.run(["./Allrun"] + options[:2] + ["-particles", "20", "-endTime",
                           "0.0001"], cwd=dest, capture_output=True, text=True)

@@ -153,6 +153,9 @@ def parser():
         help="write interval [s] (default endTime/5)")
     opt(g, "maxCo", type=_positive, default=0.3,
         help="cloud tracking: largest fraction of a cell per sub-step")
+    opt(g, "np", type=_count, default=1, metavar="N",
+        help="processors: N > 1 decomposes the particle run in N slabs along "
+        "the channel (decomposePar, mpirun, reconstructPar)")
 
     g = p.add_argument_group("this script only")
     g.add_argument("-restoreDefaults", action="store_true",
@@ -198,6 +201,7 @@ def derive(a):
         "injectionVelocity": a.velocity, "minGap": a.minGap,
         "cloudEndTime": a.endTime, "cloudDeltaT": deltaT,
         "cloudWriteInterval": writeInterval, "cloudMaxCo": a.maxCo,
+        "nProcs": a.np,
         "cellsPerStep": Umax * deltaT / dx,
         "tauP": tau,
         "Rep0": Umax * a.d / a.nu,
@@ -226,6 +230,9 @@ def check(v):
     if v["cloudWriteInterval"] > v["cloudEndTime"] * (1 + 1e-12):
         errors.append("writeInterval %g s is longer than endTime %g s: nothing "
                       "would be written" % (v["cloudWriteInterval"], v["cloudEndTime"]))
+    if v["nProcs"] > N_CELLS_X // 2:
+        errors.append("np = %d: at most %d slabs of two cells along the channel"
+                      % (v["nProcs"], N_CELLS_X // 2))
     if v["cloudDeltaT"] > v["cloudEndTime"]:
         errors.append("deltaT %g s is longer than endTime %g s"
                       % (v["cloudDeltaT"], v["cloudEndTime"]))
@@ -340,6 +347,7 @@ def parameters_text(v, command, particles):
             _entry("cloudDeltaT", number(v["cloudDeltaT"]), "[s]"),
             _entry("cloudWriteInterval", number(v["cloudWriteInterval"]), "[s]"),
             _entry("cloudMaxCo", number(v["cloudMaxCo"]), "[-]"),
+            _entry("nProcs", "%d" % v["nProcs"], "processors (system/decomposeParDict)"),
         ]
     return HEADER % ("dictionary", "system", "caseParameters") + "\n".join(lines) + "\n" + FOOTER
 

@@ -62,8 +62,8 @@ void Foam::CohesiveHardSphere<CloudType>::checkCase() const
 {
     const CloudType& cloud = this->owner();
 
-    // Images are translations: periodicLocator refuses rotational cyclics
-    periodicLocator(cloud.mesh());
+    // Images are translations: periodicTranslations refuses rotational cyclics
+    periodicTranslations(cloud.mesh());
 
     if (!cloud.solution().transient())
     {

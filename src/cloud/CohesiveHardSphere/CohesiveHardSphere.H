@@ -81,7 +81,7 @@ SourceFiles
 #include "writeFile.H"
 #include "cohesiveHardSphereLaw.H"
 #include "stepCollisions.H"
-#include "periodicLocator.H"
+#include "periodicTranslations.H"
 #include "AgglomerateInjector.H"
 #include "ParcelMover.H"
 

@@ -8,7 +8,7 @@ License
 
 #include "RandomNonOverlappingInjection.H"
 #include "coeffReaders.H"
-#include "periodicLocator.H"
+#include "periodicTranslations.H"
 #include "wallPolyPatch.H"
 #include "treeDataFace.H"
 #include "indexedOctree.H"
@@ -24,7 +24,7 @@ template<class CloudType>
 void Foam::RandomNonOverlappingInjection<CloudType>::place()
 {
     const polyMesh& mesh = this->owner().mesh();
-    const periodicLocator locator(mesh);
+    const periodicTranslations locator(mesh);
 
     // Wall faces, to keep particles clear of them
     DynamicList<label> wallFaces;
@@ -35,8 +35,10 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
             wallFaces.append(identity(patch.size(), patch.start()));
         }
     }
-    const treeBoundBox bb(mesh.bounds());
-    treeBoundBox treeBb(bb);
+    // Every processor draws the same candidates in the whole mesh's box and
+    // decides them alike, from its own cells and walls and the others'
+    const treeBoundBox bb(boundBox(mesh.points(), true));
+    treeBoundBox treeBb(mesh.bounds());
     treeBb.inflate(1e-4);
     const indexedOctree<treeDataFace> walls
     (
@@ -66,7 +68,6 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
     List<vector> shifts(1, Zero);
     shifts.append(locator.translations());
 
-    Random rnd(seed_);
     const label maxTries = 1000;
 
     forAll(positions_, parceli)
@@ -76,7 +77,7 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
 
         for (label tryi = 0; tryi < maxTries && !placed; ++tryi)
         {
-            point p(bb.min() + cmptMultiply(bb.span(), rnd.sample01<vector>()));
+            point p(bb.min() + cmptMultiply(bb.span(), rnd_.sample01<vector>()));
             for (direction d = 0; d < vector::nComponents; ++d)
             {
                 if (solutionD[d] < 0)
@@ -85,11 +86,15 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
                 }
             }
 
-            if (mesh.cellTree().findInside(p) < 0)
-            {
-                continue;
-            }
-            if (walls.findNearest(p, sqr(r + minGap_)).hit())
+            if
+            (
+                !returnReduce(mesh.cellTree().findInside(p) >= 0, orOp<bool>())
+             || returnReduce
+                (
+                    walls.findNearest(p, sqr(r + minGap_)).hit(),
+                    orOp<bool>()
+                )
+            )
             {
                 continue;
             }
@@ -162,6 +167,7 @@ Foam::RandomNonOverlappingInjection<CloudType>::RandomNonOverlappingInjection
     InjectionModel<CloudType>(dict, owner, modelName, typeName),
     nParticles_(this->coeffDict().template get<label>("nParticles")),
     seed_(this->coeffDict().template get<label>("seed")),
+    rnd_(seed_),
     fluidVelocity_
     (
         coeffReaders::getChoice
@@ -193,19 +199,12 @@ Foam::RandomNonOverlappingInjection<CloudType>::RandomNonOverlappingInjection
             << "Bad value of keyword 'nParticles': nParticles = "
             << nParticles_ << " must be >= 1" << nl << exit(FatalIOError);
     }
-    if (Pstream::parRun())
-    {
-        FatalErrorInFunction
-            << "randomNonOverlappingInjection does not run in parallel yet"
-            << nl << exit(FatalError);
-    }
-
     autoPtr<distributionModel> sizes
     (
         distributionModel::New
         (
             this->coeffDict().subDict("sizeDistribution"),
-            owner.rndGen()
+            rnd_
         )
     );
     diameters_.setSize(nParticles_);
@@ -238,6 +237,7 @@ Foam::RandomNonOverlappingInjection<CloudType>::RandomNonOverlappingInjection
     InjectionModel<CloudType>(im),
     nParticles_(im.nParticles_),
     seed_(im.seed_),
+    rnd_(im.rnd_),
     fluidVelocity_(im.fluidVelocity_),
     minGap_(im.minGap_),
     diameters_(im.diameters_),

@@ -18,8 +18,10 @@ Description
     meshes), kept when inside the mesh, at least a radius plus minGap from
     every wall face, and at least the sum of radii plus minGap from every
     particle placed before, periodic images across cyclic patches included
-    (random sequential addition). The positions follow from the seed alone,
-    so a run is reproducible. Particles start at rest (velocity zero) or
+    (random sequential addition). The diameters and positions follow from
+    the seed alone, so a run is reproducible, and the same decomposed: every
+    processor draws the same candidates, decides each with the others, and
+    injects those in its cells. Particles start at rest (velocity zero) or
     with the fluid velocity of their cell (velocity fluid).
 
     The placement stops with an error when a particle finds no place in
@@ -58,6 +60,7 @@ SourceFiles
 #define RandomNonOverlappingInjection_H
 
 #include "InjectionModel.H"
+#include "Random.H"
 #include "distributionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -79,8 +82,12 @@ class RandomNonOverlappingInjection
         //- Number of particles
         label nParticles_;
 
-        //- Seed of the positions
+        //- Seed of the diameters and positions
         label seed_;
+
+        //- Their random numbers, the same on every processor (the cloud's
+        //  own generator is seeded by processor)
+        Random rnd_;
 
         //- Start with the fluid's velocity (or at rest)
         bool fluidVelocity_;

@@ -6,20 +6,22 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 
 Class
-    Foam::periodicLocator
+    Foam::periodicTranslations
 
 Description
-    Finds the cell of a point that may lie outside the mesh across a
-    translational cyclic patch: the point itself or one of its periodic
-    images (every combination of the mesh's independent translations).
+    The translations that map a point onto its periodic images across the
+    mesh's translational cyclic patches (every combination of the mesh's
+    independent translations, over all processors). Rotational cyclic
+    patches are refused: the cohesive hard-sphere model's images are
+    translations.
 
 SourceFiles
-    periodicLocator.C
+    periodicTranslations.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef periodicLocator_H
-#define periodicLocator_H
+#ifndef periodicTranslations_H
+#define periodicTranslations_H
 
 #include "polyMesh.H"
 
@@ -29,14 +31,12 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                       Class periodicLocator Declaration
+                       Class periodicTranslations Declaration
 \*---------------------------------------------------------------------------*/
 
-class periodicLocator
+class periodicTranslations
 {
     // Private data
-
-        const polyMesh& mesh_;
 
         //- Translations that map a point onto a periodic image
         List<vector> translations_;
@@ -47,7 +47,7 @@ public:
     // Constructors
 
         //- Construct for a mesh; stops on rotational cyclic patches
-        explicit periodicLocator(const polyMesh& mesh);
+        explicit periodicTranslations(const polyMesh& mesh);
 
 
     // Member Functions
@@ -57,10 +57,6 @@ public:
         {
             return translations_;
         }
-
-        //- Move x onto its image inside the mesh and return its cell;
-        //  -1 (x unchanged) if neither x nor an image is inside
-        label locate(point& x) const;
 };
 
 

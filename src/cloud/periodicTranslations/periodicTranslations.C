@@ -6,17 +6,14 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "periodicLocator.H"
+#include "periodicTranslations.H"
 #include "globalMeshData.H"
 #include "globalIndexAndTransform.H"
-#include "indexedOctree.H"
-#include "treeDataCell.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::periodicLocator::periodicLocator(const polyMesh& mesh)
+Foam::periodicTranslations::periodicTranslations(const polyMesh& mesh)
 :
-    mesh_(mesh),
     translations_()
 {
     const globalIndexAndTransform& transforms =
@@ -38,33 +35,6 @@ Foam::periodicLocator::periodicLocator(const polyMesh& mesh)
             translations_.append(-T.t());
         }
     }
-}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::label Foam::periodicLocator::locate(point& x) const
-{
-    const label celli = mesh_.cellTree().findInside(x);
-
-    if (celli >= 0)
-    {
-        return celli;
-    }
-
-    for (const vector& t : translations_)
-    {
-        const point image(x + t);
-        const label imagei = mesh_.cellTree().findInside(image);
-
-        if (imagei >= 0)
-        {
-            x = image;
-            return imagei;
-        }
-    }
-
-    return -1;
 }
 
 
