@@ -18,9 +18,8 @@ class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
 :
     public stepCollisions::wallSource
 {
-    //- Spheres that are this processor's: halo spheres have no walls here
-    const label nOwned_;
-    const labelList& cellOf_;
+    //- Cells of this processor's particles: halo spheres have no walls here
+    const DynamicList<label>& cellOf_;
     const labelListList& cellWalls_;
     const List<stepCollisions::wallFace>& walls_;
 
@@ -28,13 +27,11 @@ public:
 
     cellWallFaces
     (
-        const label nOwned,
-        const labelList& cellOf,
+        const DynamicList<label>& cellOf,
         const labelListList& cellWalls,
         const List<stepCollisions::wallFace>& walls
     )
     :
-        nOwned_(nOwned),
         cellOf_(cellOf),
         cellWalls_(cellWalls),
         walls_(walls)
@@ -42,7 +39,7 @@ public:
 
     virtual void wallFaces(const label i, DynamicList<label>& faces) const
     {
-        if (i < nOwned_)
+        if (i < cellOf_.size())
         {
             faces.append(cellWalls_[cellOf_[i]]);
         }
@@ -125,20 +122,36 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::referParticles
-(
-    const labelList& cellStart,
-    const UList<parcelType*>& parcels,
-    const UList<point>& xEnd,
-    DynamicList<labelPair>& keys,
-    DynamicList<stepCollisions::sphere>& spheres,
-    DynamicList<stepCollisions::image>& images
-)
+void Foam::CohesiveHardSphere<CloudType>::referParticles()
 {
     CloudType& cloud = this->owner();
     const scalar dt = cloud.solution().trackTime();
     const globalIndexAndTransform& transforms =
         cloud.mesh().globalData().globalTransforms();
+
+    // Undecomposed, every referred cell is one of this processor's seen
+    // through a cyclic transform: its particles' images follow from the
+    // lists alone, with no copies of the particles
+    if (!Pstream::parRun())
+    {
+        for
+        (
+            const labelPair& ciat
+          : il_->cellIndexAndTransformToDistribute()
+        )
+        {
+            const label celli = transforms.index(ciat);
+            const vector shift
+            (
+                -transforms.transform(transforms.transformIndex(ciat)).t()
+            );
+            for (label j = cellStart_[celli]; j < cellStart_[celli + 1]; ++j)
+            {
+                images_.append(stepCollisions::image{j, shift});
+            }
+        }
+        return;
+    }
 
     typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
 
@@ -151,9 +164,9 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles
     )
     {
         const label celli = transforms.index(ciat);
-        for (label j = cellStart[celli]; j < cellStart[celli + 1]; ++j)
+        for (label j = cellStart_[celli]; j < cellStart_[celli + 1]; ++j)
         {
-            localIndex.set(keys[j], j);
+            localIndex.set(keys_[j], j);
         }
     }
 
@@ -175,21 +188,21 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles
             label j = localIndex.lookup(key, -1);
             if (j >= 0)
             {
-                images.append(stepCollisions::image{j, x - xEnd[j]});
+                images_.append(stepCollisions::image{j, x - xEnd_[j]});
                 continue;
             }
 
             j = haloIndex.lookup(key, -1);
             if (j >= 0)
             {
-                const stepCollisions::sphere& s = spheres[j];
-                images.append(stepCollisions::image{j, x - (s.x + s.U*dt)});
+                const stepCollisions::sphere& s = spheres_[j];
+                images_.append(stepCollisions::image{j, x - (s.x + s.U*dt)});
                 continue;
             }
 
-            haloIndex.insert(key, spheres.size());
-            keys.append(key);
-            spheres.append
+            haloIndex.insert(key, spheres_.size());
+            keys_.append(key);
+            spheres_.append
             (
                 stepCollisions::sphere
                 {
@@ -277,6 +290,15 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     walls_(),
     wallOfFace_(),
     cellWalls_(),
+    parcels_(),
+    cellOf_(),
+    cellStart_(),
+    spheres_(),
+    xEnd_(),
+    keys_(),
+    images_(),
+    wallSource_(new cellWallFaces(cellOf_, cellWalls_, walls_)),
+    step_(new stepCollisions(law_, *wallSource_)),
     collisions_(0),
     bounces_(0),
     agglomerations_(0),
@@ -372,46 +394,54 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     // The step's particles, cell by cell, at the start of their straight
     // paths through the step
     const label n = cloud.size();
-    List<parcelType*> parcels(n);
-    labelList cellOf(n);
-    labelList cellStart(mesh.nCells() + 1);
-    List<stepCollisions::sphere> spheres(n);
-    List<point> xEnd(n);
+    parcels_.clear();
+    cellOf_.clear();
+    spheres_.clear();
+    xEnd_.clear();
+    keys_.clear();
+    images_.clear();
+    cellStart_.setSize(mesh.nCells() + 1);
 
     scalar rMax = 0;
     scalar UMax = 0;
-    label i = 0;
     forAll(occupancy, celli)
     {
-        cellStart[celli] = i;
+        cellStart_[celli] = parcels_.size();
         for (parcelType* pPtr : occupancy[celli])
         {
-            parcelType& p = *pPtr;
+            const parcelType& p = *pPtr;
             checkParcel(p);
 
-            stepCollisions::sphere& s = spheres[i];
-            xEnd[i] = p.position();
-            s.m = p.mass();
-            s.r = 0.5*p.d();
-            s.U = p.U();
-            s.x = xEnd[i] - s.U*dt;
-            s.omega = p.angularMomentum()/p.momentOfInertia();
+            const point x(p.position());
+            const scalar r = 0.5*p.d();
+            spheres_.append
+            (
+                stepCollisions::sphere
+                {
+                    p.mass(),
+                    r,
+                    x - p.U()*dt,
+                    p.U(),
+                    p.angularMomentum()/p.momentOfInertia()
+                }
+            );
+            xEnd_.append(x);
+            keys_.append(labelPair(p.origProc(), p.origId()));
+            parcels_.append(pPtr);
+            cellOf_.append(celli);
 
-            parcels[i] = pPtr;
-            cellOf[i] = celli;
-
-            rMax = max(rMax, s.r);
-            UMax = max(UMax, mag(s.U));
-            ++i;
+            rMax = max(rMax, r);
+            UMax = max(UMax, mag(p.U()));
         }
     }
-    cellStart[mesh.nCells()] = i;
+    cellStart_[mesh.nCells()] = parcels_.size();
 
-    if (i != n)
+    if (parcels_.size() != n)
     {
         FatalErrorInFunction
-            << "The cell occupancy of cloud " << cloud.name() << " holds " << i
-            << " parcels, the cloud " << n << nl << exit(FatalError);
+            << "The cell occupancy of cloud " << cloud.name() << " holds "
+            << parcels_.size() << " parcels, the cloud " << n << nl
+            << exit(FatalError);
     }
 
     // Reach within the step: contact plus both particles' paths, doubled
@@ -427,32 +457,23 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    // Keys over all processors; the spheres after this processor's are
-    // halo spheres, copies of the neighbouring processors' particles
-    DynamicList<labelPair> keys(n);
-    forAll(parcels, i)
-    {
-        keys.append(labelPair(parcels[i]->origProc(), parcels[i]->origId()));
-    }
-    DynamicList<stepCollisions::sphere> allSpheres(std::move(spheres));
-    DynamicList<stepCollisions::image> images;
-
+    // Spheres after this processor's are halo spheres, copies of the
+    // neighbouring processors' particles
     if (il_.valid() && (Pstream::parRun() || il_->ril().size()))
     {
-        referParticles(cellStart, parcels, xEnd, keys, allSpheres, images);
+        referParticles();
     }
+    const label nGiven = spheres_.size();
 
-    const cellWallFaces source(n, cellOf, cellWalls_, walls_);
-
-    stepCollisions step(law_, source, dt, allSpheres, keys, n, images);
-    step.run();
+    stepCollisions& step = *step_;
+    step.run(dt, spheres_, keys_, n, images_);
 
     // This processor's particles that collided: new velocity and spin, and
     // moved to where their new paths end
     DynamicList<parcelType*> parents;
     for (label i = 0; i < n; ++i)
     {
-        parcelType& p = *parcels[i];
+        parcelType& p = *parcels_[i];
 
         if (!step.alive(i))
         {
@@ -463,28 +484,40 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             const stepCollisions::sphere s(step.final(i));
             p.U() = s.U;
             p.angularMomentum() = p.momentOfInertia()*s.omega;
-            mover_.add(p, s.x - xEnd[i]);
+            mover_.add(p, s.x - xEnd_[i]);
         }
     }
 
     // Agglomerates, each on the processor of its parent of the smallest key
-    for (label k = allSpheres.size(); k < step.size(); ++k)
+    DynamicList<parcelType*> agglomerates;
+    for (label k = nGiven; k < step.size(); ++k)
     {
         if (step.alive(k) && step.owned(k))
         {
             const stepCollisions::sphere s(step.final(k));
             const stepCollisions::image o(step.origin(k));
-            injector_.inject
+            agglomerates.append
             (
-                s,
-                *parcels[o.index],
-                s.x - (xEnd[o.index] + o.shift)
+                &injector_.inject
+                (
+                    s,
+                    *parcels_[o.index],
+                    s.x - (xEnd_[o.index] + o.shift)
+                )
             );
         }
     }
 
+    // The occupancy holds no removed parcel and every new one (as after
+    // the cloud's own injection, moved parcels keep their old cells until
+    // the cloud rebuilds it); parcels that leave for another processor
+    // make a decomposed run rebuild it
     for (parcelType* pPtr : parents)
     {
+        DynamicList<parcelType*>& cellParcels = occupancy[pPtr->cell()];
+        const label k = cellParcels.find(pPtr);
+        cellParcels[k] = cellParcels.last();
+        cellParcels.remove();
         injector_.remove(*pPtr);
     }
 
@@ -496,8 +529,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             << " ends of their paths, and stopped there" << endl;
     }
 
-    // Keep the occupancy true to the cloud (updateCellOccupancy is not ours)
-    if (parents.size() || Pstream::parRun())
+    if (Pstream::parRun())
     {
         for (DynamicList<parcelType*>& cellParcels : occupancy)
         {
@@ -506,6 +538,13 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         for (parcelType& p : cloud)
         {
             occupancy[p.cell()].append(&p);
+        }
+    }
+    else
+    {
+        for (parcelType* pPtr : agglomerates)
+        {
+            occupancy[pPtr->cell()].append(pPtr);
         }
     }
 

@@ -138,6 +138,22 @@ private:
         //- Wall faces in range of each cell: indices into walls_
         labelListList cellWalls_;
 
+        //- The step's particles, their cells (and the start of each cell's
+        //  in them), their spheres at the start of their straight paths,
+        //  where the tracking left them, their keys, and the periodic
+        //  images; kept between steps for their storage
+        DynamicList<parcelType*> parcels_;
+        DynamicList<label> cellOf_;
+        labelList cellStart_;
+        DynamicList<stepCollisions::sphere> spheres_;
+        DynamicList<point> xEnd_;
+        DynamicList<labelPair> keys_;
+        DynamicList<stepCollisions::image> images_;
+
+        //- The walls near each particle, and the step's events
+        autoPtr<cellWallFaces> wallSource_;
+        autoPtr<stepCollisions> step_;
+
         //- Cumulative counts
         label collisions_;
         label bounces_;
@@ -159,15 +175,8 @@ private:
 
         //- Refer the particles near cyclic and processor patches: periodic
         //  images of this processor's and halo spheres of the neighbours'
-        void referParticles
-        (
-            const labelList& cellStart,
-            const UList<parcelType*>& parcels,
-            const UList<point>& xEnd,
-            DynamicList<labelPair>& keys,
-            DynamicList<stepCollisions::sphere>& spheres,
-            DynamicList<stepCollisions::image>& images
-        );
+        //  (appended to keys_, spheres_, images_)
+        void referParticles();
 
         //- Stop on parcels of more than one particle
         void checkParcel(const parcelType& p) const;

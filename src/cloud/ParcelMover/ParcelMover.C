@@ -58,7 +58,22 @@ Foam::label Foam::ParcelMover<CloudType>::move()
         neighbourIndex[neighbourProcs[i]] = i;
     }
 
-    typename parcelType::trackingData td(cloud_);
+    // Tracking data (interpolators of the fluid) only for a parcel that
+    // reaches a face: most corrections end in the cell they start in. Made
+    // collectively in a decomposed run, where interpolation is collective.
+    autoPtr<typename parcelType::trackingData> tdPtr;
+    auto trackingData = [&]() -> typename parcelType::trackingData&
+    {
+        if (!tdPtr.valid())
+        {
+            tdPtr.reset(new typename parcelType::trackingData(cloud_));
+        }
+        return *tdPtr;
+    };
+    if (Pstream::parRun())
+    {
+        trackingData();
+    }
     label stopped = 0;
 
     while (true)
@@ -74,12 +89,10 @@ Foam::label Foam::ParcelMover<CloudType>::move()
             parcelType& p = *parcels_[k];
             const vector& D = displacements_[k];
 
-            td.keepParticle = true;
-            td.switchProcessor = false;
-
             // Fraction of D still to go; the step fraction is left alone
             scalar f = 1;
-            while (f > 0 && !td.switchProcessor)
+            bool switchProcessor = false;
+            while (f > 0 && !switchProcessor)
             {
                 f *= p.trackToFace(f*D, 0);
 
@@ -96,10 +109,14 @@ Foam::label Foam::ParcelMover<CloudType>::move()
                     ++stopped;
                     break;
                 }
+                typename parcelType::trackingData& td = trackingData();
+                td.keepParticle = true;
+                td.switchProcessor = false;
                 p.hitFace(D, cloud_, td);
+                switchProcessor = td.switchProcessor;
             }
 
-            if (td.switchProcessor)
+            if (switchProcessor)
             {
                 const label patchi = p.patch();
                 const label n = neighbourIndex
@@ -164,7 +181,11 @@ Foam::label Foam::ParcelMover<CloudType>::move()
                 label k = 0;
                 for (parcelType& p : arrived)
                 {
-                    p.correctAfterParallelTransfer(procPatches[patches[k]], td);
+                    p.correctAfterParallelTransfer
+                    (
+                        procPatches[patches[k]],
+                        trackingData()
+                    );
                     parcelType* pPtr = arrived.remove(&p);
                     cloud_.addParticle(pPtr);
                     add(*pPtr, rest[k]);

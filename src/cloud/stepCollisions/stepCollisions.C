@@ -13,77 +13,14 @@ License
 Foam::stepCollisions::stepCollisions
 (
     const cohesiveHardSphereLaw& law,
-    const wallSource& source,
-    const scalar deltaT,
-    const UList<sphere>& start,
-    const UList<labelPair>& keys,
-    const label nOwned,
-    const UList<image>& images
+    const wallSource& source
 )
 :
     law_(law),
     source_(source),
-    deltaT_(deltaT),
-    nStart_(start.size()),
-    spheres_(start),
-    tLast_(start.size(), scalar(0)),
-    version_(start.size(), label(0)),
-    nCollided_(start.size(), label(0)),
-    successor_(start.size(), label(-1)),
-    successorShift_(start.size(), Zero),
-    parents_(start.size(), labelPair(-1, -1)),
-    parentShift_(start.size(), Zero),
-    host_(identity(start.size())),
-    key_(keys),
-    owned_(start.size(), false),
-    lastPartner_(start.size(), label(-1)),
-    lastTime_(start.size(), scalar(-1)),
-    items_(),
-    imageShifts_(start.size()),
-    grid_(startBoxes(start, images, deltaT))
-{
-    SubList<bool>(owned_, nOwned) = true;
-
-    items_.setSize(start.size() + images.size());
-    forAll(start, i)
-    {
-        items_[i] = image{i, Zero};
-    }
-    forAll(images, k)
-    {
-        items_[nStart_ + k] = images[k];
-        imageShifts_[images[k].index].append(images[k].shift);
-    }
-}
-
-
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-Foam::List<Foam::boundBox> Foam::stepCollisions::startBoxes
-(
-    const UList<sphere>& start,
-    const UList<image>& images,
-    const scalar deltaT
-)
-{
-    List<boundBox> boxes(start.size() + images.size());
-
-    forAll(start, i)
-    {
-        const sphere& s = start[i];
-        const point x1(s.x + s.U*deltaT);
-        const vector r(s.r, s.r, s.r);
-        boxes[i] = boundBox(min(s.x, x1) - r, max(s.x, x1) + r);
-    }
-    forAll(images, k)
-    {
-        const boundBox& bb = boxes[images[k].index];
-        boxes[start.size() + k] =
-            boundBox(bb.min() + images[k].shift, bb.max() + images[k].shift);
-    }
-
-    return boxes;
-}
+    deltaT_(0),
+    nStart_(0)
+{}
 
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
@@ -130,6 +67,8 @@ bool Foam::stepCollisions::withinFace
 }
 
 
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
 void Foam::stepCollisions::resolve(label& i, vector& shift) const
 {
     while (successor_[i] >= 0)
@@ -172,11 +111,15 @@ void Foam::stepCollisions::neighboursOf
         const label j = pending.remove();
         if (j < nStart_)
         {
-            for (const vector& s : imageShifts_[j])
+            const auto iter = imageShifts_.cfind(j);
+            if (iter.found())
             {
-                if (!shifts.found(s))
+                for (const vector& s : *iter)
                 {
-                    shifts.append(s);
+                    if (!shifts.found(s))
+                    {
+                        shifts.append(s);
+                    }
                 }
             }
         }
@@ -432,8 +375,75 @@ void Foam::stepCollisions::collideWall(const event& ev)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::stepCollisions::run()
+void Foam::stepCollisions::run
+(
+    const scalar deltaT,
+    DynamicList<sphere>& start,
+    DynamicList<labelPair>& keys,
+    const label nOwned,
+    const UList<image>& images
+)
 {
+    const label n = start.size();
+    deltaT_ = deltaT;
+    nStart_ = n;
+    counts_ = counts();
+    uncounted_ = counts();
+
+    spheres_.swap(start);
+    key_.swap(keys);
+    owned_.clear();
+    owned_.setSize(n, false);
+    SubList<bool>(owned_, nOwned) = true;
+    host_.clear();
+    host_.setSize(n);
+    forAll(host_, i)
+    {
+        host_[i] = i;
+    }
+    tLast_.clear();
+    tLast_.setSize(n, scalar(0));
+    lastTime_.clear();
+    lastTime_.setSize(n, scalar(-1));
+    for (DynamicList<label>* l : {&version_, &nCollided_})
+    {
+        l->clear();
+        l->setSize(n, label(0));
+    }
+    for (DynamicList<label>* l : {&successor_, &lastPartner_})
+    {
+        l->clear();
+        l->setSize(n, label(-1));
+    }
+    for (DynamicList<vector>* l : {&successorShift_, &parentShift_})
+    {
+        l->clear();
+        l->setSize(n, Zero);
+    }
+    parents_.clear();
+    parents_.setSize(n, labelPair(-1, -1));
+
+    // The grid's items: the given spheres, then their images
+    items_.clear();
+    startBoxes_.clear();
+    imageShifts_.clear();
+    forAll(spheres_, i)
+    {
+        const sphere& s = spheres_[i];
+        const point x1(s.x + s.U*deltaT);
+        const vector r(s.r, s.r, s.r);
+        items_.append(image{i, Zero});
+        startBoxes_.append(boundBox(min(s.x, x1) - r, max(s.x, x1) + r));
+    }
+    for (const image& im : images)
+    {
+        const boundBox& bb = startBoxes_[im.index];
+        items_.append(im);
+        startBoxes_.append(boundBox(bb.min() + im.shift, bb.max() + im.shift));
+        imageShifts_(im.index).append(im.shift);
+    }
+    grid_.reset(startBoxes_);
+
     // Pairs of a sphere with a sphere or an image (items after the given
     // spheres); a pair of two images repeats a pair with one of them
     grid_.forAllOverlapping

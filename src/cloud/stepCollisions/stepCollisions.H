@@ -172,10 +172,13 @@ private:
         const wallSource& source_;
 
         //- Step length [s]
-        const scalar deltaT_;
+        scalar deltaT_;
 
         //- Number of spheres given at the start
-        const label nStart_;
+        label nStart_;
+
+        //- Boxes the given spheres and their images sweep
+        DynamicList<boundBox> startBoxes_;
 
         //- States; position x at time tLast_
         DynamicList<sphere> spheres_;
@@ -210,8 +213,8 @@ private:
         //  spheres whose paths changed
         DynamicList<image> items_;
 
-        //- Shifts of the images of each given sphere
-        List<DynamicList<vector>> imageShifts_;
+        //- Shifts of the images of the given spheres that have images
+        Map<DynamicList<vector>> imageShifts_;
 
         //- Broad phase over the items' swept boxes
         sweptBoxGrid grid_;
@@ -238,13 +241,6 @@ private:
         //- Box that sphere i sweeps from time t to the end of the step
         boundBox pathBox(const label i, const scalar t) const;
 
-        //- Boxes of the given spheres and their images
-        static List<boundBox> startBoxes
-        (
-            const UList<sphere>& start,
-            const UList<image>& images,
-            const scalar deltaT
-        );
 
         //- The live spheres that sphere i may meet from time t on (given or
         //  made in the step)
@@ -279,18 +275,12 @@ public:
 
     // Constructors
 
-        //- Construct for the spheres at the start of the step, their keys,
-        //  the images of some of them; the first nOwned are this
-        //  processor's
+        //- Construct for a law and the walls; run() takes the spheres of
+        //  each step (the lists are kept for their storage)
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
-            const wallSource& source,
-            const scalar deltaT,
-            const UList<sphere>& start,
-            const UList<labelPair>& keys,
-            const label nOwned,
-            const UList<image>& images
+            const wallSource& source
         );
 
 
@@ -350,8 +340,19 @@ public:
 
     // Member Functions
 
-        //- Process every contact of the step
-        void run();
+        //- Process every contact of a step of length deltaT, for the
+        //  spheres at its start, their keys and the images of some of them;
+        //  the first nOwned are this processor's. Takes the storage of
+        //  start and keys in exchange for its own (their contents are then
+        //  undefined), so that no step copies them.
+        void run
+        (
+            const scalar deltaT,
+            DynamicList<sphere>& start,
+            DynamicList<labelPair>& keys,
+            const label nOwned,
+            const UList<image>& images
+        );
 
         //- Number of spheres: given ones first, then those made in the step
         label size() const

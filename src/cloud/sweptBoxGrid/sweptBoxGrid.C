@@ -10,89 +10,20 @@ License
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::sweptBoxGrid::sweptBoxGrid(const UList<boundBox>& boxes)
+Foam::sweptBoxGrid::sweptBoxGrid()
 :
-    boxes_(boxes),
+    boxes_(),
     origin_(Zero),
     invBinSize_(1),
     nBins_(1, 1, 1),
-    binStart_(2, label(0)),
+    binStart_(),
     binItems_(),
     added_(),
-    stamp_(boxes.size(), label(-1)),
+    stamp_(),
     query_(0)
 {
-    const label nGiven = boxes.size();
-    if (!nGiven)
-    {
-        return;
-    }
-
-    boundBox all(boxes[0]);
-    scalar sumSide = 0;
-    for (const boundBox& bb : boxes)
-    {
-        all.add(bb);
-        sumSide += cmptMax(bb.span());
-    }
-
-    origin_ = all.min();
-    scalar binSize = max(2*sumSide/nGiven, VSMALL);
-
-    // Bins in each direction for a bin size, one in directions of no extent
-    const vector span(all.span());
-    auto binsFor = [&span](const scalar h)
-    {
-        return labelVector
-        (
-            max(label(1), label(std::ceil(span.x()/h))),
-            max(label(1), label(std::ceil(span.y()/h))),
-            max(label(1), label(std::ceil(span.z()/h)))
-        );
-    };
-
-    // Grow the bins until there are at most four per box, scaling by the
-    // excess in the directions that have more than one bin
-    const scalar maxBins = 4*scalar(nGiven) + 8;
-    for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
-    {
-        const scalar n =
-            scalar(nBins_.x())*scalar(nBins_.y())*scalar(nBins_.z());
-        if (n <= maxBins)
-        {
-            break;
-        }
-        label dims = 0;
-        for (direction d = 0; d < 3; ++d)
-        {
-            dims += (nBins_[d] > 1);
-        }
-        binSize *= 1.01*std::pow(n/maxBins, 1.0/max(dims, label(1)));
-    }
-
-    invBinSize_ = 1/binSize;
-    const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
-
-    // Counting sort of the items into the bins they cover
-    labelList count(nBins + 1, label(0));
-    for (const boundBox& bb : boxes)
-    {
-        forAllBins(bb, [&count](const label b) { ++count[b + 1]; });
-    }
-
-    binStart_.setSize(nBins + 1);
-    binStart_[0] = 0;
-    for (label b = 0; b < nBins; ++b)
-    {
-        binStart_[b + 1] = binStart_[b] + count[b + 1];
-    }
-
-    binItems_.setSize(binStart_[nBins]);
-    labelList fill(SubList<label>(binStart_, nBins));
-    forAll(boxes, p)
-    {
-        forAllBins(boxes[p], [&](const label b) { binItems_[fill[b]++] = p; });
-    }
+    DynamicList<boundBox> none;
+    reset(none);
 }
 
 
@@ -125,6 +56,93 @@ Foam::label Foam::sweptBoxGrid::binOf(const point& p) const
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
+{
+    boxes_.swap(given);
+    const UList<boundBox>& boxes = boxes_;
+    stamp_.clear();
+    stamp_.setSize(boxes.size(), label(-1));
+    added_.clear();
+    origin_ = Zero;
+    invBinSize_ = 1;
+    nBins_ = labelVector(1, 1, 1);
+    binItems_.clear();
+    binStart_.clear();
+    binStart_.setSize(2, label(0));
+
+    const label nGiven = boxes.size();
+    if (!nGiven)
+    {
+        return;
+    }
+
+    boundBox all(boxes[0]);
+    scalar sumSide = 0;
+    for (const boundBox& bb : boxes)
+    {
+        all.add(bb);
+        sumSide += cmptMax(bb.span());
+    }
+
+    origin_ = all.min();
+    scalar binSize = max(2*sumSide/nGiven, VSMALL);
+
+    // Bins in each direction for a bin size, one in directions of no extent
+    const scalar maxBins = 4*scalar(nGiven) + 8;
+    const vector span(all.span());
+    auto binsFor = [&span, maxBins](const scalar h)
+    {
+        labelVector n;
+        for (direction d = 0; d < 3; ++d)
+        {
+            n[d] = label(min(max(std::ceil(span[d]/h), scalar(1)), maxBins));
+        }
+        return n;
+    };
+
+    // Grow the bins until there are at most four per box, scaling by the
+    // excess in the directions that have more than one bin
+    for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
+    {
+        const scalar n =
+            scalar(nBins_.x())*scalar(nBins_.y())*scalar(nBins_.z());
+        if (n <= maxBins)
+        {
+            break;
+        }
+        label dims = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            dims += (nBins_[d] > 1);
+        }
+        binSize *= 1.01*std::pow(n/maxBins, 1.0/max(dims, label(1)));
+    }
+
+    invBinSize_ = 1/binSize;
+    const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
+
+    // Counting sort of the items into the bins they cover: counts, their
+    // running sums (where each bin ends), then each item in front of its
+    // bins' ends, which leaves them at their starts
+    binStart_.clear();
+    binStart_.setSize(nBins + 1, label(0));
+    for (const boundBox& bb : boxes)
+    {
+        forAllBins(bb, [this](const label b) { ++binStart_[b]; });
+    }
+    for (label b = 1; b <= nBins; ++b)
+    {
+        binStart_[b] += binStart_[b - 1];
+    }
+
+    binItems_.setSize(binStart_[nBins]);
+    forAll(boxes, p)
+    {
+        forAllBins(boxes[p], [&](const label b) { binItems_[--binStart_[b]] = p; });
+    }
+}
+
 
 Foam::label Foam::sweptBoxGrid::add(const boundBox& box)
 {

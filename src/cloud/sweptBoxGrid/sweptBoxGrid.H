@@ -13,7 +13,7 @@ Description
     boxes that the spheres sweep in a step (path plus radius), so that only
     spheres whose boxes overlap are tested.
 
-    The boxes given at construction are sorted into the bins at once
+    The boxes given to reset() are sorted into the bins at once
     (counting sort, linear in their number); boxes of paths that change
     within the step are added later, each into a list of its own bins.
     The bin size follows the boxes (twice their mean largest side), and is
@@ -61,8 +61,9 @@ class sweptBoxGrid
         labelVector nBins_;
 
         //- Items given, bin by bin: binItems_[binStart_[b] .. binStart_[b+1])
-        labelList binStart_;
-        labelList binItems_;
+        //  (kept between resets, as every list here, for their storage)
+        DynamicList<label> binStart_;
+        DynamicList<label> binItems_;
 
         //- Items added, by bin
         Map<DynamicList<label>> added_;
@@ -99,8 +100,8 @@ public:
 
     // Constructors
 
-        //- Construct for the given boxes
-        explicit sweptBoxGrid(const UList<boundBox>& boxes);
+        //- Construct empty
+        sweptBoxGrid();
 
 
     // Member Functions
@@ -110,6 +111,10 @@ public:
         {
             return boxes_.size();
         }
+
+        //- Start again with the given boxes as items 0, 1, ...; takes their
+        //  storage in exchange for its own (boxes is then undefined)
+        void reset(DynamicList<boundBox>& boxes);
 
         //- Add an item with this box; returns its index
         label add(const boundBox& box);
