@@ -37,12 +37,13 @@ public:
         walls_(walls)
     {}
 
-    virtual void wallFaces(const label i, DynamicList<label>& faces) const
+    virtual const labelUList& wallFaces(const label i) const
     {
         if (i < cellOf_.size())
         {
-            faces.append(cellWalls_[cellOf_[i]]);
+            return cellWalls_[cellOf_[i]];
         }
+        return labelUList::null();
     }
 
     virtual const List<stepCollisions::wallFace>& walls() const
@@ -124,6 +125,24 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::referParticles()
 {
+    // The particles cell by cell: cellOrder_[cellStart_[c] .. cellStart_[c+1])
+    const label nCells = this->owner().mesh().nCells();
+    cellStart_ = 0;
+    cellStart_.setSize(nCells + 1, label(0));
+    for (const label celli : cellOf_)
+    {
+        ++cellStart_[celli];
+    }
+    for (label celli = 1; celli <= nCells; ++celli)
+    {
+        cellStart_[celli] += cellStart_[celli - 1];
+    }
+    cellOrder_.setSize(cellOf_.size());
+    forAllReverse(cellOf_, i)
+    {
+        cellOrder_[--cellStart_[cellOf_[i]]] = i;
+    }
+
     CloudType& cloud = this->owner();
     const scalar dt = cloud.solution().trackTime();
     const globalIndexAndTransform& transforms =
@@ -145,9 +164,9 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles()
             (
                 -transforms.transform(transforms.transformIndex(ciat)).t()
             );
-            for (label j = cellStart_[celli]; j < cellStart_[celli + 1]; ++j)
+            for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
             {
-                images_.append(stepCollisions::image{j, shift});
+                images_.append(stepCollisions::image{cellOrder_[k], shift});
             }
         }
         return;
@@ -164,9 +183,9 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles()
     )
     {
         const label celli = transforms.index(ciat);
-        for (label j = cellStart_[celli]; j < cellStart_[celli + 1]; ++j)
+        for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
         {
-            localIndex.set(keys_[j], j);
+            localIndex.set(keys_[cellOrder_[k]], cellOrder_[k]);
         }
     }
 
@@ -293,6 +312,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     parcels_(),
     cellOf_(),
     cellStart_(),
+    cellOrder_(),
     spheres_(),
     xEnd_(),
     keys_(),
@@ -391,58 +411,43 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
 
-    // The step's particles, cell by cell, at the start of their straight
-    // paths through the step
-    const label n = cloud.size();
+    // The step's particles at the start of their straight paths through the
+    // step, in the cloud's order (the order of their storage)
     parcels_.clear();
     cellOf_.clear();
     spheres_.clear();
     xEnd_.clear();
     keys_.clear();
     images_.clear();
-    cellStart_.setSize(mesh.nCells() + 1);
 
     scalar rMax = 0;
     scalar UMax = 0;
-    forAll(occupancy, celli)
+    for (parcelType& p : cloud)
     {
-        cellStart_[celli] = parcels_.size();
-        for (parcelType* pPtr : occupancy[celli])
-        {
-            const parcelType& p = *pPtr;
-            checkParcel(p);
+        checkParcel(p);
 
-            const point x(p.position());
-            const scalar r = 0.5*p.d();
-            spheres_.append
-            (
-                stepCollisions::sphere
-                {
-                    p.mass(),
-                    r,
-                    x - p.U()*dt,
-                    p.U(),
-                    p.angularMomentum()/p.momentOfInertia()
-                }
-            );
-            xEnd_.append(x);
-            keys_.append(labelPair(p.origProc(), p.origId()));
-            parcels_.append(pPtr);
-            cellOf_.append(celli);
+        const point x(p.position());
+        const scalar r = 0.5*p.d();
+        spheres_.append
+        (
+            stepCollisions::sphere
+            {
+                p.mass(),
+                r,
+                x - p.U()*dt,
+                p.U(),
+                p.angularMomentum()/p.momentOfInertia()
+            }
+        );
+        xEnd_.append(x);
+        keys_.append(labelPair(p.origProc(), p.origId()));
+        parcels_.append(&p);
+        cellOf_.append(p.cell());
 
-            rMax = max(rMax, r);
-            UMax = max(UMax, mag(p.U()));
-        }
+        rMax = max(rMax, r);
+        UMax = max(UMax, mag(p.U()));
     }
-    cellStart_[mesh.nCells()] = parcels_.size();
-
-    if (parcels_.size() != n)
-    {
-        FatalErrorInFunction
-            << "The cell occupancy of cloud " << cloud.name() << " holds "
-            << parcels_.size() << " parcels, the cloud " << n << nl
-            << exit(FatalError);
-    }
+    const label n = parcels_.size();
 
     // Reach within the step: contact plus both particles' paths, doubled
     // for paths changed by collisions; the same on every processor

@@ -138,18 +138,19 @@ private:
         //- Wall faces in range of each cell: indices into walls_
         labelListList cellWalls_;
 
-        //- The step's particles, their cells (and the start of each cell's
-        //  in them), their spheres at the start of their straight paths,
-        //  where the tracking left them, their keys, and the periodic
-        //  images; kept between steps for their storage
+        //- The step's particles, their cells, their spheres at the start of
+        //  their straight paths, where the tracking left them, their keys,
+        //  and the periodic images; kept between steps for their storage
         DynamicList<parcelType*> parcels_;
         DynamicList<label> cellOf_;
-        labelList cellStart_;
         DynamicList<stepCollisions::sphere> spheres_;
         DynamicList<point> xEnd_;
         DynamicList<labelPair> keys_;
         DynamicList<stepCollisions::image> images_;
 
+        //- The particles cell by cell, for the referred cells
+        labelList cellStart_;
+        labelList cellOrder_;
         //- The walls near each particle, and the step's events
         autoPtr<cellWallFaces> wallSource_;
         autoPtr<stepCollisions> step_;

@@ -237,10 +237,7 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
         queuePair(i, nbr.index, nbr.shift, t);
     }
 
-    DynamicList<label> faces;
-    source_.wallFaces(host_[i], faces);
-
-    for (const label w : faces)
+    for (const label w : source_.wallFaces(host_[i]))
     {
         queueWall(i, w, t);
     }
@@ -458,12 +455,9 @@ void Foam::stepCollisions::run
         }
     );
 
-    DynamicList<label> faces;
     for (label i = 0; i < nStart_; ++i)
     {
-        faces.clear();
-        source_.wallFaces(i, faces);
-        for (const label w : faces)
+        for (const label w : source_.wallFaces(i))
         {
             queueWall(i, w, 0);
         }

@@ -108,11 +108,7 @@ public:
             virtual ~wallSource() = default;
 
             //- Wall faces (indices into walls()) sphere i may touch
-            virtual void wallFaces
-            (
-                const label i,
-                DynamicList<label>& faces
-            ) const = 0;
+            virtual const labelUList& wallFaces(const label i) const = 0;
 
             //- All wall faces
             virtual const List<wallFace>& walls() const = 0;
