@@ -103,6 +103,20 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 
     Info<< "    cohesiveHardSphere: neighbour range " << range << " m" << endl;
 
+    // Images are of the nearest period only
+    for (const vector& t : periodicTranslations(mesh).translations())
+    {
+        if (range > 0.5*mag(t))
+        {
+            WarningInFunction
+                << "The neighbour range " << range << " m exceeds half the"
+                << " periodic length " << mag(t) << " m: particles move so far"
+                << " in a step that contacts with images beyond the nearest"
+                << " period can be missed. Reduce deltaT." << endl;
+            break;
+        }
+    }
+
     il_.reset
     (
         new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())
@@ -427,6 +441,14 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         checkParcel(p);
 
         const point x(p.position());
+        if (!std::isfinite(magSqr(x)) || !std::isfinite(magSqr(p.U())))
+        {
+            FatalErrorInFunction
+                << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+                << ": a parcel at " << x << " has velocity " << p.U()
+                << " (the fluid or the forces upstream of the collisions"
+                << " diverged)" << nl << exit(FatalError);
+        }
         const scalar r = 0.5*p.d();
         spheres_.append
         (
