@@ -104,7 +104,8 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
     Info<< "    cohesiveHardSphere: neighbour range " << range << " m" << endl;
 
     // Images are of the nearest period only
-    for (const vector& t : periodicTranslations(mesh).translations())
+    const periodicTranslations periods(mesh);
+    for (const vector& t : periods.translations())
     {
         if (range > 0.5*mag(t))
         {
