@@ -205,13 +205,10 @@ def write_cloud(case, positions, U, d, rho, angular_momentum=None):
         fh.write(_FOOT)
 
 
-def use_cohesive_hard_sphere(directory, cloud_properties, coeffs):
-    """Switch a case to collisionModel cohesiveHardSphere with the given
-    coefficients: returns the new kinematicCloudProperties text and loads
-    the library in system/controlDict."""
-    import cohesive_collide as cc
-    block = "collisionModel cohesiveHardSphere;\n" + cc.foam_dict(
-        {"cohesiveHardSphereCoeffs": coeffs}, "    ") + "\n"
+def use_collision_model(directory, cloud_properties, block):
+    """Replace the line 'collisionModel none;' of the kinematicCloudProperties
+    text by ``block`` (a collisionModel line and its coefficients) and load
+    the library in system/controlDict; returns the new text."""
     text, count = re.subn(r"(?m)^\s*collisionModel\s+none;\n", "    " + block,
                           cloud_properties)
     if count != 1:
@@ -226,6 +223,16 @@ def use_cohesive_hard_sphere(directory, cloud_properties, coeffs):
     with open(control, "w") as fh:
         fh.write(ctext)
     return text
+
+
+def use_cohesive_hard_sphere(directory, cloud_properties, coeffs):
+    """Switch a case to collisionModel cohesiveHardSphere with the given
+    coefficients: returns the new kinematicCloudProperties text and loads
+    the library in system/controlDict."""
+    import cohesive_collide as cc
+    block = "collisionModel cohesiveHardSphere;\n" + cc.foam_dict(
+        {"cohesiveHardSphereCoeffs": coeffs}, "    ") + "\n"
+    return use_collision_model(directory, cloud_properties, block)
 
 
 def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
