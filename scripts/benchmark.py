@@ -1,0 +1,823 @@
+#!/usr/bin/env python3
+"""Speed, accuracy and stability of the cohesive hard-sphere model against
+collisionModel none and OpenFOAM's soft-sphere pairCollision, side by side.
+
+Parts (--part, default all):
+
+- calibrate: the soft sphere's damping alpha (restitution e = 0.9) and the
+  cohesionEnergyDensity that gives it the hard-sphere law's critical
+  sticking speed at the softened Young's modulus, checked with two-particle
+  pairCollision runs just below and above that speed;
+- table: the same particle problem with none, cohesiveHardSphere and
+  pairCollision at several collisionResolutionSteps, on the channel and on
+  the periodic hard-disk gas, at 2 000, 20 000 and 200 000 particles at
+  constant number density; wall time per step from the solver's log
+  (ExecutionTime differences over the timed steps) and its ratio to none,
+  collisions, agglomerations, peak memory: benchmark.csv;
+- accuracy: error in collision count and agglomerated fraction against cost
+  (CPU seconds per simulated second), the hard sphere at growing time steps,
+  the soft sphere at growing resolution: accuracy.csv, accuracy.png;
+- stability: where each method breaks (stability_*.csv and .png).
+
+    source scripts/env.sh
+    python3 scripts/benchmark.py --quick               # about 2 minutes... per part
+    python3 scripts/benchmark.py --part table --out /tmp/bench
+
+Every run is an ordinary OpenFOAM case under <out>/cases/, one after the
+other on this machine (icoUncoupledKinematicParcelFoam, serial).
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+CHANNEL = os.path.join(TOP, "tutorials", "channelAgglomeration")
+sys.path[:0] = [HERE, os.path.join(TOP, "validation"), CHANNEL]
+
+import caseSetup                                    # noqa: E402
+import cohesive_collide as cc                       # noqa: E402
+import foam_lagrangian as fl                        # noqa: E402
+import hard_disk_gas as hdg                         # noqa: E402
+import kinetic_theory as kt                         # noqa: E402
+import plotCollisions                               # noqa: E402
+import soft_sphere                                  # noqa: E402
+
+SOLVER = "icoUncoupledKinematicParcelFoam"
+
+# The channel's particles (caseSetup.py's defaults), in the gas too
+D = 10e-6
+RHO = 2200.0
+NU_P = 0.16
+E_HARD = 7e10
+E_SOFT = 1e6            # the soft sphere's softened Young's modulus [Pa]
+RESTITUTION = 0.9
+FRICTION = 0.15
+
+MODELS = ("none", "cohesiveHardSphere", "pairCollision")
+
+COLUMNS = ("scene", "model", "resolution", "N", "steps", "timedSteps", "subCycles",
+           "sPerStep", "ratioToNone", "usPerParticleStep", "collisions", "collisionsPerStep",
+           "agglomerations", "peakMB", "note")
+
+
+# ---- the soft sphere's calibration -----------------------------------------
+
+def calibrate(cache=None):
+    """alpha and cohesionEnergyDensity of the soft sphere at E_SOFT, from
+    soft_sphere's integrated head-on law (cached in ``cache``, a JSON file)."""
+    key = {"E": E_SOFT, "nu": NU_P, "d": D, "rho": RHO, "e": RESTITUTION}
+    if cache and os.path.isfile(cache):
+        with open(cache) as fh:
+            cal = json.load(fh)
+        if cal.get("key") == key:
+            return cal
+    v_hard = cc.critical_speed(D, D, RHO, RHO, cc.PAPER_COEFFS)
+    alpha = soft_sphere.alpha_for_restitution(RESTITUTION, E_SOFT, NU_P, D, RHO)
+    gamma, v_soft = soft_sphere.cohesion_for_speed(v_hard, E_SOFT, NU_P, D, RHO, alpha)
+    cal = {"key": key, "alpha": alpha, "gamma": gamma, "vHard": v_hard, "vSoft": v_soft}
+    if cache:
+        os.makedirs(os.path.dirname(os.path.abspath(cache)), exist_ok=True)
+        with open(cache, "w") as fh:
+            json.dump(cal, fh, indent=1)
+    return cal
+
+
+def hard_coeffs(**changes):
+    """The channel's cohesiveHardSphereCoeffs (the paper's), with changes."""
+    coeffs = json.loads(json.dumps(cc.PAPER_COEFFS))
+    for k, v in changes.items():
+        coeffs[k] = v
+    return coeffs
+
+
+def soft_block(cal, resolution, alpha=None, gamma=None, mu=FRICTION):
+    """The pairCollision block of a case: calibrated unless told otherwise."""
+    return soft_sphere.pair_collision_dict(
+        D, cal["alpha"] if alpha is None else alpha,
+        cal["gamma"] if gamma is None else gamma, mu, resolution, E_SOFT, NU_P)
+
+
+def _sub(pattern, repl, text, what):
+    text, count = re.subn(pattern, repl, text)
+    if count != 1:
+        raise RuntimeError("expected one %s, found %d" % (what, count))
+    return text
+
+
+def with_contact_counter(text):
+    """kinematicCloudProperties text with the contactCounter cloud function."""
+    return _sub(r"(?m)^cloudFunctions\s*\{\s*\}",
+                "cloudFunctions\n{\n    contacts\n    {\n        type    contactCounter;\n"
+                "    }\n}", text, "empty cloudFunctions")
+
+
+def with_young(text, E):
+    """kinematicCloudProperties text with constantProperties' youngsModulus E."""
+    return _sub(r"(?m)^(\s*youngsModulus\s+)[^;\n]*;", lambda m: m.group(1) + repr(E) + ";",
+                text, "youngsModulus")
+
+
+# ---- cases -----------------------------------------------------------------
+
+def _tiles(count):
+    """Near-square factors (tx, ty), tx >= ty, of a tile count."""
+    ty = max(k for k in range(1, int(math.isqrt(count)) + 1) if count % k == 0)
+    return count // ty, ty
+
+
+def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=None,
+             phi=0.2, u_scale=0.05, seed=1, base=2000, coeffs=None, soft=None):
+    """The periodic hard-disk gas (validation/hard_disk_gas.py) of n particles,
+    the channel's spheres, at area fraction phi. Above ``base`` particles the
+    box is a tx x ty tiling of the base box's random positions (apart
+    across the tiles' faces, as the base box is periodic) with velocities
+    drawn anew for all, so that the number density and the statistics are
+    those of the base gas. ``model``: none, cohesiveHardSphere (``coeffs``,
+    default the channel's with cohesion) or pairCollision (calibrated,
+    ``resolution``; ``soft`` a dict of alpha/gamma to override)."""
+    base = min(base, n)
+    if n % base:
+        raise ValueError("n = %d is not a multiple of %d" % (n, base))
+    delta_t = delta_t or 0.02 * D / u_scale
+    gas = hdg.make_case(directory, n=base, diameter=D, density=RHO, phi=phi,
+                        u_scale=u_scale, seed=seed, delta_t=delta_t,
+                        end_time=steps * delta_t, write_interval=steps, overwrite=True)
+    tx, ty = _tiles(n // base)
+    if n > base:
+        L, cells = gas["L"], gas["cells"]
+        shift = np.array([[i * L, j * L, 0.0] for j in range(ty) for i in range(tx)])
+        positions = (gas["positions"][None, :, :] + shift[:, None, :]).reshape(-1, 3)
+        rng = np.random.default_rng(seed + 1)
+        uv = hdg.maxwell_velocities(n, u_scale, rng)
+        hdg._set_entries(os.path.join(directory, "system", "blockMeshDict"), {
+            "Lx": repr(tx * L), "Ly": repr(ty * L), "mLx": repr(-tx * L),
+            "mLy": repr(-ty * L), "nx": str(tx * cells), "ny": str(ty * cells)})
+        hdg.write_cloud(directory, positions, np.column_stack([uv, np.zeros(n)]), D, RHO)
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    if model == "cohesiveHardSphere":
+        text = hdg.use_cohesive_hard_sphere(directory, text, coeffs or hard_coeffs())
+    elif model == "pairCollision":
+        text = with_contact_counter(with_young(text, E_SOFT))
+        text = hdg.use_collision_model(directory, text, soft_block(cal, resolution, **(soft or {})))
+    elif model != "none":
+        raise ValueError("unknown model %s" % model)
+    with open(props, "w") as fh:
+        fh.write(text)
+    return {"directory": directory, "n": n, "deltaT": delta_t, "steps": steps,
+            "L": (tx * gas["L"], ty * gas["L"])}
+
+
+def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
+                 coeffs=None):
+    """The paper's channel (tutorials/channelAgglomeration) with n particles at
+    the tutorial's number density (20000 in 128 x 32 cells): a channel of
+    round(128 n/20000) cells along x (density within 2% of the tutorial's),
+    the analytic Poiseuille profile at the cell centres as the frozen flow
+    (write_poiseuille), particles started with the fluid's velocity (so the
+    soft sphere's sub-cycle count, set by the fastest particle, is steady
+    from the first step). Runs blockMesh."""
+    nx = max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
+    args = caseSetup.parser().parse_args(["-particles", str(n), "-velocity", "fluid"])
+    v0 = caseSetup.derive(args)
+    dt = delta_t or v0["cloudDeltaT"]
+    args = caseSetup.parser().parse_args(
+        ["-particles", str(n), "-velocity", "fluid", "-deltaT", repr(dt),
+         "-endTime", repr(steps * dt), "-writeInterval", repr(steps * dt)])
+    v = caseSetup.derive(args)
+    v["nCellsX"] = nx
+    v["L"] = nx * v["dz"]
+    v["minusL"] = -v["L"]
+    v["areaFraction"] = n * math.pi * D ** 2 / 4 / (v["L"] * v["H"])
+    if model == "pairCollision":
+        v["youngsModulus"] = E_SOFT
+    if os.path.exists(directory):
+        shutil.rmtree(directory)
+    src = os.path.join(CHANNEL, "particles")
+    for part in ("constant", "system"):
+        shutil.copytree(os.path.join(src, part), os.path.join(directory, part),
+                        ignore=shutil.ignore_patterns("polyMesh"))
+    shutil.copy(os.path.join(CHANNEL, "flow", "system", "blockMeshDict"),
+                os.path.join(directory, "system"))
+    with open(os.path.join(directory, "system", "caseParameters"), "w") as fh:
+        fh.write(caseSetup.parameters_text(v, "benchmark.py: %d particles, %d cells along x"
+                                           % (n, nx), particles=True))
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    if model == "none":
+        text = _sub(r"(?m)^(\s*)collisionModel\s+cohesiveHardSphere;", r"\1collisionModel none;",
+                    text, "collisionModel line")
+    elif model == "pairCollision":
+        text = with_contact_counter(text)
+        text = _sub(r"(?m)^\s*collisionModel\s+cohesiveHardSphere;\n",
+                    "    " + soft_block(cal, resolution), text, "collisionModel line")
+    elif coeffs is not None:
+        raise ValueError("the channel takes its coefficients from caseSetup")
+    with open(props, "w") as fh:
+        fh.write(text)
+    _run_app("blockMesh", directory)
+    write_poiseuille(directory, nx, v["nCellsY"], v["dz"], v["Umean"])
+    return {"directory": directory, "n": n, "deltaT": dt, "steps": steps, "nx": nx,
+            "areaFraction": v["areaFraction"]}
+
+
+def poiseuille_cells(nx, ny, dy, Umean):
+    """u(y) = 6 U_mean (y/H)(1 - y/H) at the centres of blockMesh's nx x ny
+    cells (x fastest), as an (nx ny,) array."""
+    y = (np.arange(ny) + 0.5) / ny
+    return np.tile(6 * Umean * y * (1 - y), (nx, 1)).T.reshape(-1)
+
+
+def write_poiseuille(directory, nx, ny, dy, Umean):
+    """0/U of the channel: the analytic profile, boundaries as ../flow's."""
+    u = poiseuille_cells(nx, ny, dy, Umean)
+    os.makedirs(os.path.join(directory, "0"), exist_ok=True)
+    with open(os.path.join(directory, "0", "U"), "w") as fh:
+        fh.write(caseSetup.HEADER % ("volVectorField", "0", "U"))
+        fh.write("dimensions      [0 1 -1 0 0 0 0];\n\ninternalField   nonuniform "
+                 "List<vector>\n%d\n(\n" % len(u))
+        fh.write("".join("(%r 0 0)\n" % float(x) for x in u))
+        fh.write(")\n;\n\nboundaryField\n{\n    walls { type noSlip; }\n"
+                 "    left { type cyclic; }\n    right { type cyclic; }\n"
+                 "    frontAndBack { type empty; }\n}\n" + caseSetup.FOOTER)
+
+
+def pair_case(directory, speed, cal, gamma=None, resolution=12):
+    """Two of the channel's spheres head-on under pairCollision with the
+    contactCounter: a gas box of 2 (area fraction 0.001, about 40 d wide),
+    centres 2 d apart along x, approaching at ``speed`` (each at half),
+    in contact after about d/speed; 4 d/speed long, so they cannot meet
+    again across the periodic box."""
+    t_end = 4 * D / speed
+    case = gas_case(directory, 2, "pairCollision", cal, resolution=resolution,
+                    steps=100, delta_t=t_end / 100, phi=0.001, u_scale=speed,
+                    soft=None if gamma is None else {"gamma": gamma})
+    L = case["L"][0]
+    x = np.array([[L / 2 - D, L / 2, 0.0], [L / 2 + D, L / 2, 0.0]])
+    lz = L / max(3, int(L // (2.5 * D)))
+    x[:, 2] = 0.5 * lz
+    U = np.array([[speed / 2, 0, 0], [-speed / 2, 0, 0]])
+    hdg.write_cloud(directory, x, U, D, RHO)
+    return case
+
+
+# ---- running and reading ---------------------------------------------------
+
+def _run_app(app, directory, timeout=3600):
+    """Run an OpenFOAM application in ``directory`` (log.<app>); returns its
+    peak resident memory [MB] (os.wait4's own rusage of the child)."""
+    log = os.path.join(directory, "log." + app)
+    with open(log, "w") as fh:
+        proc = subprocess.Popen([app, "-case", directory], stdout=fh,
+                                stderr=subprocess.STDOUT)
+        t0 = time.time()
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                break
+            if time.time() - t0 > timeout:
+                proc.kill()
+                pid, status, usage = os.wait4(proc.pid, 0)
+                break
+            time.sleep(0.05)
+        proc.returncode = os.waitstatus_to_exitcode(status)
+    if proc.returncode != 0:
+        with open(log) as fh:
+            tail = "".join(fh.readlines()[-20:])
+        raise RuntimeError("%s failed (exit %d) in %s:\n%s"
+                           % (app, proc.returncode, directory, tail))
+    return usage.ru_maxrss / 1024.0
+
+
+def run_case(case):
+    """blockMesh (unless there is a mesh) and the solver; adds peakMB."""
+    d = case["directory"]
+    if not os.path.isdir(os.path.join(d, "constant", "polyMesh")):
+        _run_app("blockMesh", d)
+    case["peakMB"] = _run_app(SOLVER, d)
+    case["log"] = parse_log(os.path.join(d, "log." + SOLVER))
+    return case
+
+
+_TIME = re.compile(r"^Time = (\S+)")
+_EXEC = re.compile(r"^ExecutionTime = (\S+) s")
+_SUB = re.compile(r"^\s+(\d+) move-collide subCycles")
+
+
+def parse_log(path):
+    """Per time step of a solver log: time, ExecutionTime [s] at its end, and
+    move-collide sub-cycles (1 when not printed)."""
+    steps = []
+    current = None
+    with open(path) as fh:
+        for line in fh:
+            m = _TIME.match(line)
+            if m:
+                current = {"time": float(m.group(1)), "subCycles": 1, "nan": False}
+                continue
+            if current is None:
+                continue
+            m = _SUB.match(line)
+            if m:
+                current["subCycles"] = int(m.group(1))
+            if "nan" in line.lower().split():
+                current["nan"] = True
+            m = _EXEC.match(line)
+            if m:
+                current["exec"] = float(m.group(1))
+                steps.append(current)
+                current = None
+    return steps
+
+
+def step_cost(steps, skip):
+    """Mean ExecutionTime per step over the steps after the first ``skip``."""
+    if len(steps) <= skip:
+        raise ValueError("%d steps logged, %d to skip" % (len(steps), skip))
+    t = [s["exec"] for s in steps]
+    return (t[-1] - t[skip - 1]) / (len(t) - skip) if skip else t[-1] / len(t)
+
+
+def read_contacts(case, cloud="kinematicCloud"):
+    """contactCounter's counts, a dict of arrays (Time, onsets, ends, open)."""
+    base = os.path.join(case, "postProcessing", cloud, "contactCounter")
+    folders = sorted(os.listdir(base), key=float)
+    data = np.atleast_2d(np.loadtxt(os.path.join(base, folders[-1], "contacts.dat")))
+    return dict(zip(("Time", "onsets", "ends", "open"), data.T))
+
+
+def counts(directory, model):
+    """(collisions, agglomerations) at the end of a run: the hard sphere's
+    counters; the soft sphere's contact onsets and the contacts still open."""
+    if model == "cohesiveHardSphere":
+        c = plotCollisions.read_collisions(directory)
+        return int(c["collisions"][-1]), int(c["agglomerations"][-1])
+    if model == "pairCollision":
+        c = read_contacts(directory)
+        return int(c["onsets"][-1]), int(c["open"][-1])
+    return 0, 0
+
+
+# ---- the table ---------------------------------------------------------------
+
+def format_table(rows):
+    """The rows (dicts with COLUMNS) as an aligned text table."""
+    def cell(row, col):
+        v = row.get(col, "")
+        if isinstance(v, float):
+            return "%.4g" % v if math.isfinite(v) else "-"
+        return str(v)
+    cols = [c for c in COLUMNS]
+    width = {c: max(len(c), *(len(cell(r, c)) for r in rows)) if rows else len(c) for c in cols}
+    lines = ["  ".join(c.ljust(width[c]) for c in cols)]
+    lines += ["  ".join(cell(r, c).ljust(width[c]) for c in cols) for r in rows]
+    return "\n".join(lines)
+
+
+def write_csv(path, rows, columns=COLUMNS):
+    """Rows (dicts) as CSV with the given columns; missing values empty."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(columns), extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({c: ("" if isinstance(r.get(c), float) and not math.isfinite(r[c])
+                            else r.get(c, "")) for c in columns})
+
+
+def table_row(scene, model, resolution, case, skip, note=""):
+    """A table row from a finished run."""
+    cost = step_cost(case["log"], skip)
+    coll, agg = counts(case["directory"], model)
+    return {"scene": scene, "model": model,
+            "resolution": resolution if model == "pairCollision" else "",
+            "N": case["n"], "steps": len(case["log"]), "timedSteps": len(case["log"]) - skip,
+            "subCycles": case["log"][-1]["subCycles"], "sPerStep": cost,
+            "ratioToNone": float("nan"), "usPerParticleStep": 1e6 * cost / case["n"],
+            "collisions": coll, "collisionsPerStep": coll / len(case["log"]),
+            "agglomerations": agg, "peakMB": case["peakMB"],
+            "note": note}
+
+
+def table_steps(model, n, quick):
+    """Timed steps of a table run: about 1-2 CPU seconds or more of timed
+    steps (ExecutionTime ticks by 0.01 s), fewer for the soft sphere."""
+    if model == "pairCollision":
+        return max(2, int((2e4 if quick else 2e5) / n))
+    return max(10 if quick else 20, int((2e5 if quick else 8e5) / n))
+
+
+def part_table(out, quick, sizes, resolutions, soft_budget, cal):
+    """The benchmark table: each scene and size, none then the hard sphere
+    then the soft sphere at each resolution, one after the other."""
+    skip = {"none": 3, "cohesiveHardSphere": 3, "pairCollision": 2}
+    makers = {"channel": channel_case, "gas": gas_case}
+    rows = []
+    for scene in ("channel", "gas"):
+        soft_seen = {}      # soft sphere: resolution -> (N, s per step) measured
+        for n in sizes:
+            none_cost = None
+            for model in MODELS:
+                steps = skip[model] + table_steps(model, n, quick)
+                for res in (resolutions if model == "pairCollision" else [None]):
+                    tag = "%s_%s%s_%d" % (scene, model, "" if res is None else "_%g" % res, n)
+                    directory = os.path.join(out, "cases", "table", tag)
+                    make = makers[scene]
+                    note = ""
+                    if model == "pairCollision":
+                        note = "%d steps timed at the steady sub-cycle count; " \
+                               "per-step cost extrapolates to longer runs" \
+                               % (steps - skip[model])
+                        if res in soft_seen:
+                            # pairCollision's cost per particle and sub-cycle
+                            # grows with N: about 2x per tenfold N
+                            # (peer-pairCollision.md), hence the power 1.3
+                            n0, cost0 = soft_seen[res]
+                            est = cost0 * (n / n0) ** 1.3 * steps
+                            if est > soft_budget:
+                                row = {"scene": scene, "model": model, "resolution": res,
+                                       "N": n, "steps": steps, "note": "skipped: estimated "
+                                       "%.0f s for %d steps from N = %d (over --soft-budget "
+                                       "%.0f s)" % (est, steps, n0, soft_budget)}
+                                rows.append(row)
+                                print(format_table([row]).splitlines()[1], flush=True)
+                                continue
+                    case = make(directory, n, model, cal, resolution=res or 12,
+                                steps=steps)
+                    run_case(case)
+                    row = table_row(scene, model, res, case, skip[model], note)
+                    if model == "none":
+                        none_cost = row["sPerStep"]
+                    if none_cost:
+                        row["ratioToNone"] = row["sPerStep"] / none_cost
+                    if model == "pairCollision":
+                        soft_seen[res] = (n, row["sPerStep"])
+                    rows.append(row)
+                    print(format_table([row]).splitlines()[1], flush=True)
+                    _clean_fields(directory)
+    write_csv(os.path.join(out, "benchmark.csv"), rows)
+    return rows
+
+
+def _clean_fields(directory):
+    """Drop a finished table case's written fields (large at 200 000)."""
+    for name in os.listdir(directory):
+        try:
+            if float(name) > 0:
+                shutil.rmtree(os.path.join(directory, name))
+        except ValueError:
+            pass
+
+
+# ---- accuracy against cost -------------------------------------------------
+
+def gas_outcome(case, model):
+    """Collisions, agglomerated fraction and CPU seconds per simulated second
+    of a finished gas run (the first step, with the start-up, left out)."""
+    log = case["log"]
+    coll, agg = counts(case["directory"], model)
+    cost = (log[-1]["exec"] - log[0]["exec"]) / (log[-1]["time"] - log[0]["time"])
+    return {"collisions": coll, "agglomerations": agg,
+            "fraction": agg / coll if coll else float("nan"), "cost": cost,
+            "subCycles": log[-1]["subCycles"], "steps": len(log)}
+
+
+def part_accuracy(out, quick, cal):
+    """Error against cost on two small scenes, each over one simulated time:
+
+    - gas: the cohesive gas (area fraction 0.2, u_scale 5 cm/s, so that the
+      normal approach speeds straddle the critical 5.2 cm/s), 500 (quick)
+      or 1000 particles, 0.8 or 1.6 ms; the hard sphere at deltaT = 0.25 to
+      32 x 4e-6 s (0.005 to 0.64 diameters per step at u_scale), the soft
+      sphere at deltaT 4e-6 s and collisionResolutionSteps 1 to 32;
+    - channel: 2000 particles started with the fluid's velocity, 0.5 or
+      1 ms; the hard sphere at 0.25 to 8 x its 3.6e-6 s, the soft sphere at
+      its 3.6e-6 s and resolution 1 to 4 (8).
+
+    References: the hard sphere's smallest step, the soft sphere's largest
+    resolution; each model's error is shown against both."""
+    rows = []
+    scenes = {
+        "gas": dict(make=gas_case, n=500 if quick else 1000, dt=0.02 * D / 0.05,
+                    T=(200 if quick else 400) * 0.02 * D / 0.05,
+                    factors=[0.25, 0.5, 1, 2, 4, 8, 16, 32],
+                    resolutions=[1, 2, 4, 8, 16, 32]),
+        "channel": dict(make=channel_case, n=2000,
+                        dt=caseSetup.derive(caseSetup.parser().parse_args([]))["cloudDeltaT"],
+                        T=0.5e-3 if quick else 1e-3, factors=[0.25, 0.5, 1, 2, 4, 8],
+                        resolutions=[1, 2, 4] if quick else [1, 2, 4, 8]),
+    }
+    for scene, s in scenes.items():
+        extra = {"base": s["n"]} if scene == "gas" else {}
+        runs = [("cohesiveHardSphere", f * s["dt"], None) for f in s["factors"]] + \
+            [("pairCollision", s["dt"], res) for res in s["resolutions"]]
+        for model, dt, res in runs:
+            d = os.path.join(out, "cases", "accuracy", "%s_%s_%g" % (
+                scene, model, res if res else dt / s["dt"]))
+            case = run_case(s["make"](d, s["n"], model, cal, resolution=res or 12,
+                                      steps=int(round(s["T"] / dt)), delta_t=dt, **extra))
+            rows.append(dict(scene=scene, model=model, N=s["n"], deltaT=dt,
+                             stepFactor=dt / s["dt"], resolution=res or "",
+                             **gas_outcome(case, model)))
+            print(rows[-1], flush=True)
+        mine = [r for r in rows if r["scene"] == scene]
+        refs = {"cohesiveHardSphere": mine[0],
+                "pairCollision": [r for r in mine if r["model"] == "pairCollision"][-1]}
+        for r in mine:
+            for name, ref in refs.items():
+                r["collisionError_vs_" + name] = abs(r["collisions"] / ref["collisions"] - 1)
+                r["fractionError_vs_" + name] = abs(r["fraction"] - ref["fraction"])
+    cols = ["scene", "model", "N", "deltaT", "stepFactor", "resolution", "steps",
+            "subCycles", "collisions", "agglomerations", "fraction", "cost"] + \
+        ["%sError_vs_%s" % (q, m) for m in ("cohesiveHardSphere", "pairCollision")
+         for q in ("collision", "fraction")]
+    write_csv(os.path.join(out, "accuracy.csv"), rows, cols)
+    _plot_accuracy(os.path.join(out, "accuracy.png"), rows, scenes)
+    return rows
+
+
+def _plot_accuracy(path, rows, scenes):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 4 * len(scenes)), squeeze=False)
+    for ax_row, (scene, s) in zip(axes, scenes.items()):
+        mine = [r for r in rows if r["scene"] == scene]
+        for ax, q, label in ((ax_row[0], "collision", "relative error in collisions"),
+                             (ax_row[1], "fraction", "error in agglomerated fraction")):
+            for name, mk, lab in (("cohesiveHardSphere", "o", "hard sphere (deltaT x)"),
+                                  ("pairCollision", "s", "soft sphere (resolution)")):
+                part = [r for r in mine if r["model"] == name]
+                cost = [r["cost"] for r in part]
+                for ref, ls in (("cohesiveHardSphere", "-"), ("pairCollision", ":")):
+                    err = [max(r["%sError_vs_%s" % (q, ref)], 1e-4) for r in part]
+                    ax.loglog(cost, err, mk + ls, label="%s vs %s reference" % (lab, ref))
+                for r, c in zip(part, cost):
+                    tag = "%g" % (r["stepFactor"] if name == "cohesiveHardSphere"
+                                  else r["resolution"])
+                    ax.annotate(tag, (c, max(r["%sError_vs_%s" % (q, name)], 1e-4)),
+                                fontsize=7, xytext=(3, 3), textcoords="offset points")
+            ax.set_xlabel("cost: CPU s per simulated s")
+            ax.set_ylabel(label + " (floor 1e-4)")
+            ax.set_title("%s, %d particles, %.2g s" % (scene, s["n"], s["T"]), fontsize=9)
+            ax.grid(True, which="both", alpha=0.3)
+        ax_row[0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---- stability -------------------------------------------------------------
+
+def kinetic_energy(directory, time_name):
+    """Total translational kinetic energy [J] and the smallest centre
+    distance over d (periodic images ignored: pairs across the box's faces
+    are not seen) of the cloud at a time; nan energy when any value is."""
+    c = fl.read_cloud(directory, time_name)
+    m = c["rho"] * math.pi * c["d"] ** 3 / 6
+    ke = float(np.sum(0.5 * m * np.einsum("ij,ij->i", c["U"], c["U"])))
+    x = c["positions"][:, :2]
+    best = float("inf")
+    for i in range(len(x) - 1):
+        best = min(best, float(np.min(np.hypot(*(x[i + 1:] - x[i]).T))))
+    return ke, best / D
+
+
+def _last_time(directory):
+    return fl.cloud_times(directory)[-1]
+
+
+def part_stability(out, quick, cal):
+    """Each method where it breaks; CSV and PNG per study."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    n = 500
+    u = 0.05
+    elastic = hard_coeffs(e=1.0, f=0.0, cohesion="none")
+    results = {}
+
+    # (a) the hard sphere at large steps: displacement per step up to 20 d
+    T = 0.2 * D / u * 100
+    rows = []
+    for disp in ([0.02, 0.2, 1, 3, 10] if quick else [0.02, 0.1, 0.5, 1, 2, 5, 10, 20]):
+        dt = disp * D / u
+        steps = max(5, int(round(T / dt)))
+        d = os.path.join(out, "cases", "stability", "hardStep_%g" % disp)
+        case = run_case(gas_case(d, n, "cohesiveHardSphere", coeffs=elastic, steps=steps,
+                                 delta_t=dt, base=n, u_scale=u))
+        c = plotCollisions.read_collisions(d)
+        ke0, _ = kinetic_energy(d, "0")
+        ke, gap = kinetic_energy(d, _last_time(d))
+        log = open(os.path.join(d, "log." + SOLVER)).read()
+        rows.append({"displacementPerStep": disp, "deltaT": dt, "steps": steps,
+                     "collisions": int(c["collisions"][-1]),
+                     "ratePerParticle": 2 * c["collisions"][-1] / n / (steps * dt),
+                     "energyRatio": ke / ke0, "minDistanceOverD": gap,
+                     "rangeGrowths": log.count("neighbour range"),
+                     "warnings": log.count("Warning")})
+        print(rows[-1], flush=True)
+    phi = 0.2
+    rate = kt.enskog_collision_frequency(4 * phi / (math.pi * D ** 2), D,
+                                         RHO * math.pi * D ** 3 / 6 * u ** 2,
+                                         RHO * math.pi * D ** 3 / 6, phi)
+    write_csv(os.path.join(out, "stability_hardStep.csv"), rows, list(rows[0]))
+    results["hardStep"] = (rows, rate)
+
+    # (b) the soft sphere below its resolution: elastic (alpha 0), frictionless
+    # (translational energy is then all there is), no cohesion
+    rows = []
+    for res in ([0.1, 0.3, 1, 3, 12] if quick else [0.1, 0.2, 0.3, 0.5, 1, 2, 4, 12]):
+        d = os.path.join(out, "cases", "stability", "softRes_%g" % res)
+        steps = 100
+        case = gas_case(d, n, "pairCollision", cal, resolution=res, steps=steps, base=n,
+                        u_scale=u, soft={"alpha": 0.0, "gamma": 0.0, "mu": 0.0})
+        try:
+            run_case(case)
+            ke0, _ = kinetic_energy(d, "0")
+            ke, gap = kinetic_energy(d, _last_time(d))
+            nan = any(s["nan"] for s in case["log"])
+            status = "ran"
+        except (RuntimeError, fl.FoamFileError) as err:
+            ke0, ke, gap, nan, status = 1.0, float("nan"), float("nan"), True, \
+                "failed: %s" % str(err).splitlines()[0]
+        onsets = counts(d, "pairCollision")[0] if os.path.isdir(
+            os.path.join(d, "postProcessing")) else 0
+        log = case.get("log", [{}])
+        rows.append({"resolution": res, "subCyclesFirst": log[0].get("subCycles"),
+                     "subCyclesLast": log[-1].get("subCycles"),
+                     "onsets": onsets, "energyRatio": ke / ke0, "minDistanceOverD": gap,
+                     "nan": nan, "status": status})
+        print(rows[-1], flush=True)
+    write_csv(os.path.join(out, "stability_softResolution.csv"), rows, list(rows[0]))
+    results["softRes"] = rows
+
+    # (c) a dense inelastic hard-sphere gas: e = 0.3 at area fraction 0.35
+    rows = []
+    for e in (0.3, 0.1):
+        d = os.path.join(out, "cases", "stability", "collapse_%g" % e)
+        steps = 150 if quick else 400
+        case = run_case(gas_case(d, n, "cohesiveHardSphere", phi=0.35,
+                                 coeffs=hard_coeffs(e=e, f=0.0, cohesion="none"),
+                                 steps=steps, delta_t=0.2 * D / u, base=n, u_scale=u))
+        c = plotCollisions.read_collisions(d)
+        log = open(os.path.join(d, "log." + SOLVER)).read()
+        per_step = np.diff(np.concatenate([[0], c["collisions"]]))
+        cpu = np.diff(np.concatenate([[0], [s["exec"] for s in case["log"]]]))
+        for k in range(len(per_step)):
+            rows.append({"e": e, "step": k + 1, "collisions": int(per_step[k]),
+                         "cpuSeconds": cpu[k] if k < len(cpu) else float("nan")})
+        results.setdefault("collapse", {})[e] = {
+            "perStep": per_step, "cpu": cpu,
+            "capWarnings": log.count("collisions in one step"),
+            "overlapping": log.count("collided while overlapping")}
+        print("collapse e=%g: max %d collisions in a step, %d cap warnings" % (
+            e, per_step.max(), results["collapse"][e]["capWarnings"]), flush=True)
+    write_csv(os.path.join(out, "stability_collapse.csv"), rows, list(rows[0]))
+
+    # (d) the paper reading of Eq. 21: repeats, paper against none, f = 0.15 and 0
+    rows = []
+    for f in (0.15, 0.0):
+        for crit in ("paper", "none"):
+            d = os.path.join(out, "cases", "stability", "eq21_%s_%g" % (crit, f))
+            case = run_case(gas_case(d, n, "cohesiveHardSphere", steps=100 if quick else 200,
+                                     coeffs=hard_coeffs(f=f, tangentialCriterion=crit),
+                                     base=n, u_scale=u))
+            c = plotCollisions.read_collisions(d)
+            rows.append({"f": f, "tangentialCriterion": crit,
+                         "collisions": int(c["collisions"][-1]),
+                         "agglomerations": int(c["agglomerations"][-1]),
+                         "repeats": int(c["repeats"][-1]),
+                         "cpuSeconds": case["log"][-1]["exec"]})
+            print(rows[-1], flush=True)
+    write_csv(os.path.join(out, "stability_eq21.csv"), rows, list(rows[0]))
+    results["eq21"] = rows
+
+    _plot_stability(os.path.join(out, "stability.png"), results, plt)
+    return results
+
+
+def _plot_stability(path, results, plt):
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    rows, rate = results["hardStep"]
+    a = ax[0, 0]
+    a.semilogx([r["displacementPerStep"] for r in rows],
+               [r["ratePerParticle"] / rate for r in rows], "o-", label="collision rate / Enskog")
+    a.semilogx([r["displacementPerStep"] for r in rows], [r["energyRatio"] for r in rows],
+               "s--", label="kinetic energy end/start")
+    a.axhline(1, color="k", lw=0.5)
+    a.set_xlabel("displacement per step at u_scale [diameters]")
+    a.set_title("hard sphere, elastic gas: large steps", fontsize=9)
+    a.legend(fontsize=8)
+    rows = results["softRes"]
+    a = ax[0, 1]
+    res = [r["resolution"] for r in rows]
+    a.loglog(res, [r["energyRatio"] if math.isfinite(r["energyRatio"]) else np.nan
+                   for r in rows], "o-", label="kinetic energy end/start")
+    a.loglog(res, [max(1 - r["minDistanceOverD"], 1e-6) if math.isfinite(r["minDistanceOverD"])
+                   else np.nan for r in rows], "s--", label="largest overlap / d (at the end)")
+    a.set_xlabel("collisionResolutionSteps")
+    a.set_title("soft sphere, elastic frictionless gas: below resolution", fontsize=9)
+    a.legend(fontsize=8)
+    a = ax[1, 0]
+    for e, c in results["collapse"].items():
+        a.semilogy(np.arange(1, len(c["perStep"]) + 1), np.maximum(c["perStep"], 0.5),
+                   label="e = %g: collisions per step (%d cap warnings)" % (e, c["capWarnings"]))
+        a.semilogy(np.arange(1, len(c["cpu"]) + 1), np.maximum(c["cpu"], 1e-4), ":",
+                   label="e = %g: CPU s per step" % e)
+    a.set_xlabel("step")
+    a.set_title("hard sphere, dense inelastic gas (area fraction 0.35)", fontsize=9)
+    a.legend(fontsize=7)
+    a = ax[1, 1]
+    rows = results["eq21"]
+    labels = ["f=%g\n%s" % (r["f"], r["tangentialCriterion"]) for r in rows]
+    x = np.arange(len(rows))
+    for k, (q, w) in enumerate((("collisions", -0.27), ("agglomerations", 0), ("repeats", 0.27))):
+        a.bar(x + w, [r[q] for r in rows], 0.27, label=q)
+    a.set_xticks(x)
+    a.set_xticklabels(labels, fontsize=8)
+    a.set_title("hard sphere, cohesive gas: Eq. 21 paper vs none", fontsize=9)
+    a.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+# ---- the calibration check -------------------------------------------------
+
+def part_calibrate(out, cal):
+    """Two-particle pairCollision runs at 0.9 and 1.1 times the calibrated
+    critical speed: the slower must stay in contact, the faster leave."""
+    rows = []
+    for factor in (0.9, 1.1):
+        d = os.path.join(out, "cases", "calibration", "pair_%g" % factor)
+        run_case(pair_case(d, factor * cal["vHard"], cal))
+        c = read_contacts(d)
+        rows.append({"speedFactor": factor, "speed": factor * cal["vHard"],
+                     "onsets": int(c["onsets"][-1]), "ends": int(c["ends"][-1]),
+                     "open": int(c["open"][-1])})
+        print(rows[-1], flush=True)
+    write_csv(os.path.join(out, "calibration.csv"), rows, list(rows[0]))
+    return rows
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--quick", action="store_true",
+                   help="fewer steps, sizes 2000 and 20000, fewer sweep points")
+    p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
+                   help="where the CSV/PNG go (cases under OUT/cases)")
+    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability"),
+                   default="all")
+    p.add_argument("--sizes", default=None,
+                   help="particle counts of the table, comma-separated "
+                   "(default 2000,20000,200000; --quick 2000,20000)")
+    p.add_argument("--resolutions", default="4,12,36",
+                   help="collisionResolutionSteps of the soft sphere in the table")
+    p.add_argument("--soft-budget", type=float, default=180.0, metavar="S",
+                   help="skip a soft-sphere table run estimated to take longer")
+    return p.parse_args(argv)
+
+
+def main(argv=None):
+    a = parse_args(argv)
+    if shutil.which(SOLVER) is None:
+        print("benchmark.py: %s not found: source scripts/env.sh first" % SOLVER,
+              file=sys.stderr)
+        return 2
+    os.makedirs(a.out, exist_ok=True)
+    cal = calibrate(os.path.join(a.out, "calibration.json"))
+    print("soft sphere at E = %g Pa: alpha %.6g (e = %g), cohesionEnergyDensity %.6g J/m3 "
+          "(critical speed %.6g m/s, the hard sphere's %.6g m/s)"
+          % (E_SOFT, cal["alpha"], RESTITUTION, cal["gamma"], cal["vSoft"], cal["vHard"]))
+    sizes = [int(s) for s in (a.sizes or ("2000,20000" if a.quick else
+                                          "2000,20000,200000")).split(",")]
+    resolutions = [float(r) for r in a.resolutions.split(",")]
+    if a.part in ("all", "calibrate"):
+        part_calibrate(a.out, cal)
+    if a.part in ("all", "table"):
+        rows = part_table(a.out, a.quick, sizes, resolutions, a.soft_budget, cal)
+        print()
+        print(format_table(rows))
+    if a.part in ("all", "accuracy"):
+        part_accuracy(a.out, a.quick, cal)
+    if a.part in ("all", "stability"):
+        part_stability(a.out, a.quick, cal)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

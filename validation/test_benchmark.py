@@ -1,0 +1,174 @@
+"""scripts/benchmark.py's pieces and the contactCounter cloud function.
+
+- contactCounter (pairCollision's contacts from the collision records), on
+  two particles that meet once head-on: without cohesion 1 onset and 1 end;
+  with strong cohesion 1 onset, 0 ends, 1 open; moving apart, none.
+- soft_sphere's head-on law: the restitution of the calibrated alpha at two
+  speeds a hundredfold apart; the calibrated cohesionEnergyDensity sticks
+  just below the hard sphere's critical speed and bounces just above, and
+  the critical speed scales as gamma^(5/2).
+- benchmark's helpers on small inputs: the log parser and the per-step
+  cost, the table and CSV writers, the gas tiling, the channel's Poiseuille
+  cells and its scaled case.
+"""
+import csv
+import math
+import os
+
+import numpy as np
+import pytest
+
+import benchmark as bm
+import cohesive_collide as cc
+import foam_lagrangian as fl
+import soft_sphere
+
+# calibrate() for E = 1e6 Pa, e = 0.9 and the channel's spheres (written in
+# validation/results/calibration.json by benchmark.py); not recomputed here,
+# checked against the law it came from
+ALPHA = 0.0749511
+GAMMA = 26040.3
+
+
+def pair_contacts(directory, speed, gamma):
+    case = bm.pair_case(str(directory), speed, {"alpha": ALPHA, "gamma": gamma})
+    bm.run_case(case)
+    c = bm.read_contacts(str(directory))
+    return int(c["onsets"][-1]), int(c["ends"][-1]), int(c["open"][-1])
+
+
+def test_contact_counter_counts_one_bounce(tmp_path):
+    assert pair_contacts(tmp_path / "pair", 0.1, 0.0) == (1, 1, 0)
+
+
+def test_contact_counter_keeps_a_bonded_pair_open(tmp_path):
+    # 10 x the calibrated cohesion: critical speed 300 x 5 cm/s
+    assert pair_contacts(tmp_path / "pair", 0.1, 10 * GAMMA) == (1, 0, 1)
+
+
+def test_contact_counter_sees_no_contact_of_a_pair_moving_apart(tmp_path):
+    case = bm.pair_case(str(tmp_path / "pair"), 0.1, {"alpha": ALPHA, "gamma": 0.0})
+    c = fl.read_cloud(case["directory"], "0")
+    U = -c["U"]
+    from hard_disk_gas import write_cloud
+    write_cloud(case["directory"], c["positions"], U, bm.D, bm.RHO)
+    bm.run_case(case)
+    c = bm.read_contacts(case["directory"])
+    assert (c["onsets"][-1], c["ends"][-1], c["open"][-1]) == (0, 0, 0)
+
+
+def test_calibrated_alpha_gives_the_restitution_at_any_speed():
+    stuck, vout = soft_sphere.head_on([0.01, 1.0], bm.E_SOFT, bm.NU_P, bm.D, bm.RHO,
+                                      ALPHA, 0.0, steps_per_contact=2000)
+    assert not stuck.any()
+    assert np.allclose(vout / [0.01, 1.0], bm.RESTITUTION, atol=1e-5)
+
+
+def test_calibrated_cohesion_sticks_below_the_hard_sphere_critical_speed():
+    v = cc.critical_speed(bm.D, bm.D, bm.RHO, bm.RHO, cc.PAPER_COEFFS)
+    assert v == pytest.approx(0.0522, abs=1e-4)
+    stuck, _ = soft_sphere.head_on([0.99 * v, 1.01 * v], bm.E_SOFT, bm.NU_P, bm.D, bm.RHO,
+                                   ALPHA, GAMMA)
+    assert list(stuck) == [True, False]
+    # v_crit ~ gamma^(5/2) for small overlaps (delta_eq = 0.014 d here, 1.2%
+    # off at half gamma): half gamma, 2^-2.5 times the speed, within 3%
+    stuck, _ = soft_sphere.head_on(2 ** -2.5 * np.array([0.97 * v, 1.03 * v]), bm.E_SOFT,
+                                   bm.NU_P, bm.D, bm.RHO, ALPHA, GAMMA / 2)
+    assert list(stuck) == [True, False]
+
+
+LOG = """\
+Create time
+
+Time = 1e-06
+
+Evolving kinematicCloud
+    12 move-collide subCycles
+ExecutionTime = 0.5 s  ClockTime = 1 s
+
+Time = 2e-06
+
+    12 move-collide subCycles
+    nan here
+ExecutionTime = 0.75 s  ClockTime = 1 s
+
+Time = 3e-06
+
+ExecutionTime = 1.25 s  ClockTime = 2 s
+
+End
+"""
+
+
+def test_parse_log_and_step_cost(tmp_path):
+    path = tmp_path / "log"
+    path.write_text(LOG)
+    steps = bm.parse_log(str(path))
+    assert [s["time"] for s in steps] == [1e-6, 2e-6, 3e-6]
+    assert [s["subCycles"] for s in steps] == [12, 12, 1]
+    assert [s["nan"] for s in steps] == [False, True, False]
+    assert bm.step_cost(steps, 1) == pytest.approx(0.375)
+    assert bm.step_cost(steps, 0) == pytest.approx(1.25 / 3)
+    with pytest.raises(ValueError):
+        bm.step_cost(steps, 3)
+
+
+def test_table_and_csv(tmp_path):
+    rows = [{"scene": "gas", "model": "none", "N": 2000, "sPerStep": 0.0021,
+             "ratioToNone": 1.0},
+            {"scene": "gas", "model": "pairCollision", "resolution": 12, "N": 2000,
+             "ratioToNone": float("nan"), "note": "skipped"}]
+    text = bm.format_table(rows).splitlines()
+    assert text[0].split()[:3] == ["scene", "model", "resolution"]
+    assert "0.0021" in text[1] and "skipped" in text[2] and " - " in text[2]
+    path = tmp_path / "t.csv"
+    bm.write_csv(str(path), rows)
+    back = list(csv.DictReader(open(path)))
+    assert list(back[0]) == list(bm.COLUMNS)
+    assert back[0]["sPerStep"] == "0.0021" and back[1]["ratioToNone"] == ""
+    assert back[1]["note"] == "skipped" and back[0]["note"] == ""
+
+
+def test_tiles():
+    assert [bm._tiles(k) for k in (1, 10, 100, 7)] == [(1, 1), (5, 2), (10, 10), (7, 1)]
+
+
+def test_gas_tiling_keeps_the_disks_apart(tmp_path):
+    case = bm.gas_case(str(tmp_path / "gas"), 60, "none", steps=2, base=10)
+    p = fl.read_positions(os.path.join(case["directory"], "0", "lagrangian",
+                                       "kinematicCloud", "positions"))[0][:, :2]
+    box = np.array(case["L"])
+    assert len(p) == 60 and (p >= 0).all() and (p < box).all()
+    dx = p[:, None, :] - p[None, :, :]
+    dx -= box * np.round(dx / box)
+    dist = np.hypot(dx[..., 0], dx[..., 1]) + np.eye(60)
+    assert dist.min() > bm.D
+    # the same number density as the base box
+    assert box[0] / box[1] == pytest.approx(3 / 2)
+
+
+def test_poiseuille_cells():
+    u = bm.poiseuille_cells(5, 32, 1e-4, 5.0)
+    assert u.shape == (160,)
+    rows = u.reshape(32, 5)
+    assert np.all(rows == rows[:, :1])
+    # the midpoint rule of 6 y (1 - y): U_mean (1 + 1/(2 ny^2))
+    assert u.mean() == pytest.approx(5.0 * (1 + 1 / (2 * 32 ** 2)), rel=1e-12)
+    assert rows[15, 0] == rows[16, 0] == u.max()
+
+
+def test_channel_case_scales_the_length_with_the_count(tmp_path):
+    case = bm.channel_case(str(tmp_path / "ch"), 2000, "pairCollision",
+                           {"alpha": ALPHA, "gamma": GAMMA}, steps=2)
+    assert case["nx"] == 13
+    # within 2% of the tutorial's 20000 particles in 128 x 32 cells
+    assert case["areaFraction"] == pytest.approx(20000 * math.pi * 1e-10 / 4 / 0.012 / 0.003,
+                                                 rel=0.02)
+    text = open(os.path.join(case["directory"], "system", "caseParameters")).read()
+    assert "nCellsX             13;" in text and "youngsModulus       1e+06;" in text
+    props = open(os.path.join(case["directory"], "constant",
+                              "kinematicCloudProperties")).read()
+    assert "collisionModel pairCollision;" in props and "contactCounter" in props
+    assert "cohesionEnergyDensity %r;" % GAMMA in props
+    U = open(os.path.join(case["directory"], "0", "U")).read()
+    assert "\n%d\n(" % (13 * 32) in U
