@@ -11,8 +11,9 @@ Parts (--part, default all):
 - table: the same particle problem with none, cohesiveHardSphere and
   pairCollision at several collisionResolutionSteps, on the channel and on
   the periodic hard-disk gas, at 2 000, 20 000 and 200 000 particles at
-  constant number density; wall time per step from the solver's log
-  (ExecutionTime differences over the timed steps) and its ratio to none,
+  constant number density; time per step from the solver's log
+  (ExecutionTime, its CPU time, differences over the timed steps: mesh
+  reading, injection and the first steps left out) and its ratio to none,
   collisions, agglomerations, peak memory: benchmark.csv;
 - accuracy: error in collision count and agglomerated fraction against cost
   (CPU seconds per simulated second), the hard sphere at growing time steps,
@@ -20,7 +21,8 @@ Parts (--part, default all):
 - stability: where each method breaks (stability_*.csv and .png).
 
     source scripts/env.sh
-    python3 scripts/benchmark.py --quick               # about 2 minutes... per part
+    python3 scripts/benchmark.py                       # all parts, about 25 minutes
+    python3 scripts/benchmark.py --quick               # all parts, QUICK minutes
     python3 scripts/benchmark.py --part table --out /tmp/bench
 
 Every run is an ordinary OpenFOAM case under <out>/cases/, one after the
@@ -35,7 +37,7 @@ import re
 import shutil
 import subprocess
 import sys
-import time
+import threading
 
 import numpy as np
 
@@ -282,16 +284,10 @@ def _run_app(app, directory, timeout=3600):
     with open(log, "w") as fh:
         proc = subprocess.Popen([app, "-case", directory], stdout=fh,
                                 stderr=subprocess.STDOUT)
-        t0 = time.time()
-        while True:
-            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
-            if pid:
-                break
-            if time.time() - t0 > timeout:
-                proc.kill()
-                pid, status, usage = os.wait4(proc.pid, 0)
-                break
-            time.sleep(0.05)
+        timer = threading.Timer(timeout, proc.kill)
+        timer.start()
+        _, status, usage = os.wait4(proc.pid, 0)
+        timer.cancel()
         proc.returncode = os.waitstatus_to_exitcode(status)
     if proc.returncode != 0:
         with open(log) as fh:
@@ -732,11 +728,15 @@ def _plot_stability(path, results, plt):
     a.set_title("soft sphere, elastic frictionless gas: below resolution", fontsize=9)
     a.legend(fontsize=8)
     a = ax[1, 0]
+    cpu_axis = a.twinx()
     for e, c in results["collapse"].items():
-        a.semilogy(np.arange(1, len(c["perStep"]) + 1), np.maximum(c["perStep"], 0.5),
-                   label="e = %g: collisions per step (%d cap warnings)" % (e, c["capWarnings"]))
-        a.semilogy(np.arange(1, len(c["cpu"]) + 1), np.maximum(c["cpu"], 1e-4), ":",
-                   label="e = %g: CPU s per step" % e)
+        line, = a.semilogy(np.arange(1, len(c["perStep"]) + 1), np.maximum(c["perStep"], 0.5),
+                           label="e = %g: collisions per step (%d cap warnings)"
+                           % (e, c["capWarnings"]))
+        cpu_axis.plot(np.arange(1, len(c["cpu"]) + 1), np.cumsum(c["cpu"]), ":",
+                      color=line.get_color(), label="e = %g: CPU s, cumulative" % e)
+    cpu_axis.set_ylabel("CPU s, cumulative (dotted)")
+    cpu_axis.legend(fontsize=7, loc="lower right")
     a.set_xlabel("step")
     a.set_title("hard sphere, dense inelastic gas (area fraction 0.35)", fontsize=9)
     a.legend(fontsize=7)
@@ -773,18 +773,25 @@ def part_calibrate(out, cal):
     return rows
 
 
+FULL_SIZES = "2000,20000,200000"
+QUICK_SIZES = "2000,20000"
+
+
+class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """The module's text as written, and the options' defaults."""
+
+
 def parse_args(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=_Help)
     p.add_argument("--quick", action="store_true",
                    help="fewer steps, sizes 2000 and 20000, fewer sweep points")
     p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
                    help="where the CSV/PNG go (cases under OUT/cases)")
     p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability"),
-                   default="all")
-    p.add_argument("--sizes", default=None,
-                   help="particle counts of the table, comma-separated "
-                   "(default 2000,20000,200000; --quick 2000,20000)")
+                   default="all", help="what to run")
+    p.add_argument("--sizes", default=FULL_SIZES,
+                   help="particle counts of the table, comma-separated; with --quick "
+                   "the default is " + QUICK_SIZES)
     p.add_argument("--resolutions", default="4,12,36",
                    help="collisionResolutionSteps of the soft sphere in the table")
     p.add_argument("--soft-budget", type=float, default=180.0, metavar="S",
@@ -803,8 +810,8 @@ def main(argv=None):
     print("soft sphere at E = %g Pa: alpha %.6g (e = %g), cohesionEnergyDensity %.6g J/m3 "
           "(critical speed %.6g m/s, the hard sphere's %.6g m/s)"
           % (E_SOFT, cal["alpha"], RESTITUTION, cal["gamma"], cal["vSoft"], cal["vHard"]))
-    sizes = [int(s) for s in (a.sizes or ("2000,20000" if a.quick else
-                                          "2000,20000,200000")).split(",")]
+    sizes = [int(s) for s in (QUICK_SIZES if a.quick and a.sizes == FULL_SIZES
+                              else a.sizes).split(",")]
     resolutions = [float(r) for r in a.resolutions.split(",")]
     if a.part in ("all", "calibrate"):
         part_calibrate(a.out, cal)

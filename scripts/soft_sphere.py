@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-# The materials of the channel and the gas: 10 um quartz-like spheres.
+# The exponent b of the normal spring: Hertz
 B_HERTZ = 1.5
 
 

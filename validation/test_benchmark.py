@@ -21,6 +21,7 @@ import pytest
 import benchmark as bm
 import cohesive_collide as cc
 import foam_lagrangian as fl
+import hard_disk_gas as hdg
 import soft_sphere
 
 # calibrate() for E = 1e6 Pa, e = 0.9 and the channel's spheres (written in
@@ -49,9 +50,7 @@ def test_contact_counter_keeps_a_bonded_pair_open(tmp_path):
 def test_contact_counter_sees_no_contact_of_a_pair_moving_apart(tmp_path):
     case = bm.pair_case(str(tmp_path / "pair"), 0.1, {"alpha": ALPHA, "gamma": 0.0})
     c = fl.read_cloud(case["directory"], "0")
-    U = -c["U"]
-    from hard_disk_gas import write_cloud
-    write_cloud(case["directory"], c["positions"], U, bm.D, bm.RHO)
+    hdg.write_cloud(case["directory"], c["positions"], -c["U"], bm.D, bm.RHO)
     bm.run_case(case)
     c = bm.read_contacts(case["directory"])
     assert (c["onsets"][-1], c["ends"][-1], c["open"][-1]) == (0, 0, 0)
