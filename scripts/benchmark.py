@@ -38,6 +38,7 @@ import shutil
 import subprocess
 import sys
 import threading
+import time
 
 import numpy as np
 
@@ -182,7 +183,7 @@ def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=Non
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None):
+                 coeffs=None, ranks=1, velocity="fluid"):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
@@ -191,17 +192,18 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
     soft sphere's sub-cycle count, set by the fastest particle, is steady
     from the first step). Runs blockMesh."""
     nx = max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
-    args = caseSetup.parser().parse_args(["-particles", str(n), "-velocity", "fluid"])
+    args = caseSetup.parser().parse_args(["-particles", str(n), "-velocity", velocity])
     v0 = caseSetup.derive(args)
     dt = delta_t or v0["cloudDeltaT"]
     args = caseSetup.parser().parse_args(
-        ["-particles", str(n), "-velocity", "fluid", "-deltaT", repr(dt),
+        ["-particles", str(n), "-velocity", velocity, "-deltaT", repr(dt),
          "-endTime", repr(steps * dt), "-writeInterval", repr(steps * dt)])
     v = caseSetup.derive(args)
     v["nCellsX"] = nx
     v["L"] = nx * v["dz"]
     v["minusL"] = -v["L"]
     v["areaFraction"] = n * math.pi * D ** 2 / 4 / (v["L"] * v["H"])
+    v["nProcs"] = ranks
     if model == "pairCollision":
         v["youngsModulus"] = E_SOFT
     if os.path.exists(directory):
@@ -465,6 +467,76 @@ def part_table(out, quick, sizes, resolutions, soft_budget, cal):
                     _clean_fields(directory)
     write_csv(os.path.join(out, "benchmark.csv"), rows)
     return rows
+
+
+# ---- parallel scaling --------------------------------------------------------
+
+SCALING_SIZES = (20000, 200000)
+SCALING_COLUMNS = ("N", "ranks", "steps", "timedSteps", "wallPerStep", "speedUp",
+                   "collisions", "agglomerations", "sameAsSerial")
+
+
+def run_timed(command, directory, log):
+    """Run ``command`` in ``directory`` writing its output to ``log``, and
+    return the wall-clock instant [s] at which each 'Time = ' line came."""
+    stamps = []
+    with open(log, "w") as fh:
+        proc = subprocess.Popen(command + ["-case", directory], stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True)
+        for line in proc.stdout:
+            if _TIME.match(line):
+                stamps.append(time.monotonic())
+            fh.write(line)
+        proc.wait()
+    if proc.returncode != 0:
+        with open(log) as fh:
+            tail = "".join(fh.readlines()[-20:])
+        raise RuntimeError("%s failed (exit %d) in %s:\n%s"
+                           % (command[0], proc.returncode, directory, tail))
+    return stamps
+
+
+def part_scaling(out, quick):
+    """Wall time per step of the channel with cohesiveHardSphere on 1 and 2
+    processors (decomposePar in two slabs along the channel, mpirun), at
+    20000 and 200000 particles; speed-up against the serial run, whose
+    counters the decomposed one must repeat. The particles start at rest:
+    v1912's injection moves a parcel injected with a velocity within the
+    injection, stopping it at a processor patch, so that decomposed and
+    serial runs would start apart."""
+    rows = []
+    for n in SCALING_SIZES[:1] if quick else SCALING_SIZES:
+        skip = 5
+        steps = skip + max(100, int((6e6 if not quick else 1e6) / n))
+        serial = None
+        for ranks in (1, 2):
+            directory = os.path.join(out, "cases", "scaling", "channel_%d_np%d" % (n, ranks))
+            channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
+                         velocity="zero")
+            log = os.path.join(directory, "log." + SOLVER)
+            if ranks == 1:
+                stamps = run_timed([SOLVER], directory, log)
+            else:
+                _run_app("decomposePar", directory)
+                stamps = run_timed(["mpirun", "-np", str(ranks), SOLVER, "-parallel"],
+                                   directory, log)
+            wall = (stamps[-1] - stamps[skip]) / (len(stamps) - 1 - skip)
+            coll, agg = counts(directory, "cohesiveHardSphere")
+            row = {"N": n, "ranks": ranks, "steps": len(stamps), "timedSteps":
+                   len(stamps) - 1 - skip, "wallPerStep": wall,
+                   "speedUp": 1.0 if serial is None else serial["wallPerStep"] / wall,
+                   "collisions": coll, "agglomerations": agg,
+                   "sameAsSerial": "" if serial is None else
+                   str(coll == serial["collisions"] and agg == serial["agglomerations"])}
+            serial = serial or row
+            rows.append(row)
+            print("scaling: N %6d  ranks %d  %.4f s per step  speed-up %.2f  collisions %d"
+                  "  agglomerations %d" % (n, ranks, wall, row["speedUp"], coll, agg),
+                  flush=True)
+            shutil.rmtree(directory)
+    write_csv(os.path.join(out, "scaling.csv"), rows, columns=SCALING_COLUMNS)
+    return rows
+
 
 
 def _clean_fields(directory):
@@ -787,7 +859,8 @@ def parse_args(argv=None):
                    help="fewer steps, sizes 2000 and 20000, fewer sweep points")
     p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
                    help="where the CSV/PNG go (cases under OUT/cases)")
-    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability"),
+    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability",
+                                      "scaling"),
                    default="all", help="what to run")
     p.add_argument("--sizes", default=FULL_SIZES,
                    help="particle counts of the table, comma-separated; with --quick "
@@ -823,6 +896,8 @@ def main(argv=None):
         part_accuracy(a.out, a.quick, cal)
     if a.part in ("all", "stability"):
         part_stability(a.out, a.quick, cal)
+    if a.part in ("all", "scaling"):
+        part_scaling(a.out, a.quick)
     return 0
 
 
