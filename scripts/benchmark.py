@@ -22,7 +22,7 @@ Parts (--part, default all):
 
     source scripts/env.sh
     python3 scripts/benchmark.py                       # all parts, about 25 minutes
-    python3 scripts/benchmark.py --quick               # all parts, QUICK minutes
+    python3 scripts/benchmark.py --quick               # all parts, about 2 minutes
     python3 scripts/benchmark.py --part table --out /tmp/bench
 
 Every run is an ordinary OpenFOAM case under <out>/cases/, one after the
@@ -497,10 +497,11 @@ def part_accuracy(out, quick, cal):
       normal approach speeds straddle the critical 5.2 cm/s), 500 (quick)
       or 1000 particles, 0.8 or 1.6 ms; the hard sphere at deltaT = 0.25 to
       32 x 4e-6 s (0.005 to 0.64 diameters per step at u_scale), the soft
-      sphere at deltaT 4e-6 s and collisionResolutionSteps 1 to 32;
+      sphere at deltaT 4e-6 s and collisionResolutionSteps 1 to 32 (fewer
+      points with --quick);
     - channel: 2000 particles started with the fluid's velocity, 0.5 or
       1 ms; the hard sphere at 0.25 to 8 x its 3.6e-6 s, the soft sphere at
-      its 3.6e-6 s and resolution 1 to 4 (8).
+      its 3.6e-6 s and resolution 1 to 8 (quick: 0.5 to 4 x, 1 and 2).
 
     References: the hard sphere's smallest step, the soft sphere's largest
     resolution; each model's error is shown against both."""
@@ -508,12 +509,13 @@ def part_accuracy(out, quick, cal):
     scenes = {
         "gas": dict(make=gas_case, n=500 if quick else 1000, dt=0.02 * D / 0.05,
                     T=(200 if quick else 400) * 0.02 * D / 0.05,
-                    factors=[0.25, 0.5, 1, 2, 4, 8, 16, 32],
-                    resolutions=[1, 2, 4, 8, 16, 32]),
+                    factors=[0.25, 1, 4, 16, 32] if quick else [0.25, 0.5, 1, 2, 4, 8, 16, 32],
+                    resolutions=[1, 4, 16] if quick else [1, 2, 4, 8, 16, 32]),
         "channel": dict(make=channel_case, n=2000,
                         dt=caseSetup.derive(caseSetup.parser().parse_args([]))["cloudDeltaT"],
-                        T=0.5e-3 if quick else 1e-3, factors=[0.25, 0.5, 1, 2, 4, 8],
-                        resolutions=[1, 2, 4] if quick else [1, 2, 4, 8]),
+                        T=0.5e-3 if quick else 1e-3,
+                        factors=[0.5, 1, 4] if quick else [0.25, 0.5, 1, 2, 4, 8],
+                        resolutions=[1, 2] if quick else [1, 2, 4, 8]),
     }
     for scene, s in scenes.items():
         extra = {"base": s["n"]} if scene == "gas" else {}
@@ -775,6 +777,8 @@ def part_calibrate(out, cal):
 
 FULL_SIZES = "2000,20000,200000"
 QUICK_SIZES = "2000,20000"
+FULL_RESOLUTIONS = "4,12,36"
+QUICK_RESOLUTIONS = "4,12"
 
 
 class _Help(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
@@ -792,8 +796,9 @@ def parse_args(argv=None):
     p.add_argument("--sizes", default=FULL_SIZES,
                    help="particle counts of the table, comma-separated; with --quick "
                    "the default is " + QUICK_SIZES)
-    p.add_argument("--resolutions", default="4,12,36",
-                   help="collisionResolutionSteps of the soft sphere in the table")
+    p.add_argument("--resolutions", default=FULL_RESOLUTIONS,
+                   help="collisionResolutionSteps of the soft sphere in the table; "
+                   "with --quick the default is " + QUICK_RESOLUTIONS)
     p.add_argument("--soft-budget", type=float, default=180.0, metavar="S",
                    help="skip a soft-sphere table run estimated to take longer")
     return p.parse_args(argv)
@@ -812,7 +817,8 @@ def main(argv=None):
           % (E_SOFT, cal["alpha"], RESTITUTION, cal["gamma"], cal["vSoft"], cal["vHard"]))
     sizes = [int(s) for s in (QUICK_SIZES if a.quick and a.sizes == FULL_SIZES
                               else a.sizes).split(",")]
-    resolutions = [float(r) for r in a.resolutions.split(",")]
+    resolutions = [float(r) for r in (QUICK_RESOLUTIONS if a.quick and a.resolutions ==
+                                      FULL_RESOLUTIONS else a.resolutions).split(",")]
     if a.part in ("all", "calibrate"):
         part_calibrate(a.out, cal)
     if a.part in ("all", "table"):
