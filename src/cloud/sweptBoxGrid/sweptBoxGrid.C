@@ -18,6 +18,7 @@ Foam::sweptBoxGrid::sweptBoxGrid()
     nBins_(1, 1, 1),
     binStart_(),
     binItems_(),
+    binBoxes_(),
     added_(),
     stamp_(),
     query_(0)
@@ -68,6 +69,7 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
     invBinSize_ = 1;
     nBins_ = labelVector(1, 1, 1);
     binItems_.clear();
+    binBoxes_.clear();
     binStart_.clear();
     binStart_.setSize(2, label(0));
 
@@ -137,9 +139,19 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
     }
 
     binItems_.setSize(binStart_[nBins]);
+    binBoxes_.setSize(binStart_[nBins]);
     forAll(boxes, p)
     {
-        forAllBins(boxes[p], [&](const label b) { binItems_[--binStart_[b]] = p; });
+        forAllBins
+        (
+            boxes[p],
+            [&](const label b)
+            {
+                const label u = --binStart_[b];
+                binItems_[u] = p;
+                binBoxes_[u] = boxes[p];
+            }
+        );
     }
 }
 

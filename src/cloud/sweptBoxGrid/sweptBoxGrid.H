@@ -65,6 +65,10 @@ class sweptBoxGrid
         DynamicList<label> binStart_;
         DynamicList<label> binItems_;
 
+        //- Their boxes, bin by bin, for a pair search that reads memory in
+        //  order
+        DynamicList<boundBox> binBoxes_;
+
         //- Items added, by bin
         Map<DynamicList<label>> added_;
 

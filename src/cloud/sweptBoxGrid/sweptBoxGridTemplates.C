@@ -39,18 +39,19 @@ void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
 
         for (label u = binStart_[b]; u < end; ++u)
         {
-            const label p = binItems_[u];
-            const boundBox& bp = boxes_[p];
+            const boundBox& bp = binBoxes_[u];
 
             for (label v = u + 1; v < end; ++v)
             {
-                const label q = binItems_[v];
-                const boundBox& bq = boxes_[q];
+                const boundBox& bq = binBoxes_[v];
 
                 if (!bp.overlaps(bq))
                 {
                     continue;
                 }
+
+                const label p = binItems_[u];
+                const label q = binItems_[v];
 
                 // A pair sharing several bins is reported from one: the bin
                 // of the lower corner of the boxes' intersection
