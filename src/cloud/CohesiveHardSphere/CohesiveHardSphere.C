@@ -10,6 +10,9 @@ License
 #include "wallPolyPatch.H"
 #include "PstreamBuffers.H"
 #include "HashTable.H"
+#include "OStringStream.H"
+
+#include <chrono>
 
 // * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * * //
 
@@ -51,6 +54,47 @@ public:
         return walls_;
     }
 };
+
+
+namespace Foam
+{
+
+//- Wall-clock time of the phases of one step, printed when active
+class phaseTimer
+{
+    const bool active_;
+    std::chrono::steady_clock::time_point last_;
+    OStringStream laps_;
+
+public:
+
+    explicit phaseTimer(const bool active)
+    :
+        active_(active),
+        last_(std::chrono::steady_clock::now())
+    {}
+
+    void lap(const char* phase)
+    {
+        if (active_)
+        {
+            const auto now = std::chrono::steady_clock::now();
+            laps_<< ' ' << phase << ' '
+                << 1e3*std::chrono::duration<double>(now - last_).count();
+            last_ = now;
+        }
+    }
+
+    ~phaseTimer()
+    {
+        if (active_)
+        {
+            Info<< "    cohesiveHardSphere: ms" << laps_.str().c_str() << endl;
+        }
+    }
+};
+
+} // End namespace Foam
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
@@ -426,6 +470,9 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
 
+    // With the debug switch on, where the step's time goes
+    phaseTimer timer(debug);
+
     // The step's particles at the start of their straight paths through the
     // step, in the cloud's order (the order of their storage)
     parcels_.clear();
@@ -471,6 +518,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         UMax = max(UMax, mag(p.U()));
     }
     const label n = parcels_.size();
+    timer.lap("gather");
 
     // Reach within the step: contact plus both particles' paths, doubled
     // for paths changed by collisions; the same on every processor
@@ -492,9 +540,11 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         referParticles();
     }
     const label nGiven = spheres_.size();
+    timer.lap("neighbours");
 
     stepCollisions& step = *step_;
     step.run(dt, spheres_, keys_, n, images_);
+    timer.lap("events");
 
     // This processor's particles that collided: new velocity and spin, and
     // moved to where their new paths end
@@ -576,6 +626,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         }
     }
 
+    timer.lap("update");
+
     stepCollisions::counts counts(step.stepCounts());
     for
     (
@@ -589,6 +641,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     }
 
     writeCounts(counts);
+    timer.lap("counters");
 }
 
 

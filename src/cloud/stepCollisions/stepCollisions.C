@@ -227,7 +227,7 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
 {
     // The new path joins the grid, for the spheres that look later
     items_.append(image{i, Zero});
-    grid_.add(pathBox(i, t));
+    pathItem_[i] = grid_.add(pathBox(i, t), pathItem_[i]);
 
     DynamicList<image> nbrs;
     neighboursOf(i, t, nbrs);
@@ -303,6 +303,7 @@ void Foam::stepCollisions::collidePair(const event& ev)
         owned_.append(owned);
         lastPartner_.append(-1);
         lastTime_.append(-1);
+        pathItem_.append(-1);
 
         successor_[a] = k;
         successorShift_[a] = Zero;
@@ -407,7 +408,7 @@ void Foam::stepCollisions::run
         l->clear();
         l->setSize(n, label(0));
     }
-    for (DynamicList<label>* l : {&successor_, &lastPartner_})
+    for (DynamicList<label>* l : {&successor_, &lastPartner_, &pathItem_})
     {
         l->clear();
         l->setSize(n, label(-1));

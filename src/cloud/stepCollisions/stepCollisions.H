@@ -215,6 +215,9 @@ private:
         //- Broad phase over the items' swept boxes
         sweptBoxGrid grid_;
 
+        //- The item of each sphere's latest changed path (-1: none)
+        DynamicList<label> pathItem_;
+
         std::priority_queue<event, std::vector<event>, std::greater<event>>
             queue_;
 

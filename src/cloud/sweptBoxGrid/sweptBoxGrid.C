@@ -156,8 +156,29 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
 }
 
 
-Foam::label Foam::sweptBoxGrid::add(const boundBox& box)
+Foam::label Foam::sweptBoxGrid::add
+(
+    const boundBox& box,
+    const label replaced
+)
 {
+    // An added item that the new one replaces leaves its bins, so that
+    // bins hold one path per sphere however often it collides
+    if (replaced >= 0)
+    {
+        forAllBins
+        (
+            boxes_[replaced],
+            [&](const label b)
+            {
+                DynamicList<label>& items = added_[b];
+                const label k = items.find(replaced);
+                items[k] = items.last();
+                items.remove();
+            }
+        );
+    }
+
     const label p = boxes_.size();
     boxes_.append(box);
     stamp_.append(-1);

@@ -120,8 +120,9 @@ public:
         //  storage in exchange for its own (boxes is then undefined)
         void reset(DynamicList<boundBox>& boxes);
 
-        //- Add an item with this box; returns its index
-        label add(const boundBox& box);
+        //- Add an item with this box, in place of an item added before
+        //  (none if replaced < 0); returns its index
+        label add(const boundBox& box, const label replaced = -1);
 
         //- Call pair(p, q) once for every pair p < q of given items whose
         //  boxes overlap
