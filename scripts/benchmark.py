@@ -279,6 +279,15 @@ def pair_case(directory, speed, cal, gamma=None, resolution=12):
 
 # ---- running and reading ---------------------------------------------------
 
+def _check_exit(app, returncode, directory, log):
+    """Raise with the log's tail when an application failed."""
+    if returncode != 0:
+        with open(log) as fh:
+            tail = "".join(fh.readlines()[-20:])
+        raise RuntimeError("%s failed (exit %d) in %s:\n%s"
+                           % (app, returncode, directory, tail))
+
+
 def _run_app(app, directory, timeout=3600):
     """Run an OpenFOAM application in ``directory`` (log.<app>); returns its
     peak resident memory [MB] (os.wait4's own rusage of the child)."""
@@ -291,11 +300,7 @@ def _run_app(app, directory, timeout=3600):
         _, status, usage = os.wait4(proc.pid, 0)
         timer.cancel()
         proc.returncode = os.waitstatus_to_exitcode(status)
-    if proc.returncode != 0:
-        with open(log) as fh:
-            tail = "".join(fh.readlines()[-20:])
-        raise RuntimeError("%s failed (exit %d) in %s:\n%s"
-                           % (app, proc.returncode, directory, tail))
+    _check_exit(app, proc.returncode, directory, log)
     return usage.ru_maxrss / 1024.0
 
 
@@ -488,11 +493,7 @@ def run_timed(command, directory, log):
                 stamps.append(time.monotonic())
             fh.write(line)
         proc.wait()
-    if proc.returncode != 0:
-        with open(log) as fh:
-            tail = "".join(fh.readlines()[-20:])
-        raise RuntimeError("%s failed (exit %d) in %s:\n%s"
-                           % (command[0], proc.returncode, directory, tail))
+    _check_exit(command[0], proc.returncode, directory, log)
     return stamps
 
 
