@@ -10,43 +10,39 @@ License
 #include "wallPolyPatch.H"
 #include "PstreamBuffers.H"
 #include "HashTable.H"
+#include "HashSet.H"
 #include "OStringStream.H"
 
 #include <chrono>
 
-// * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * //
 
 template<class CloudType>
 class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
 :
     public stepCollisions::wallSource
 {
-    //- Cells of this processor's particles: halo spheres have no walls here
-    const DynamicList<label>& cellOf_;
-    const labelListList& cellWalls_;
     const List<stepCollisions::wallFace>& walls_;
+    const List<labelListList>& cellWalls_;
+    const stepInput& input_;
 
 public:
 
     cellWallFaces
     (
-        const DynamicList<label>& cellOf,
-        const labelListList& cellWalls,
-        const List<stepCollisions::wallFace>& walls
+        const List<stepCollisions::wallFace>& walls,
+        const List<labelListList>& cellWalls,
+        const stepInput& input
     )
     :
-        cellOf_(cellOf),
+        walls_(walls),
         cellWalls_(cellWalls),
-        walls_(walls)
+        input_(input)
     {}
 
     virtual const labelUList& wallFaces(const label i) const
     {
-        if (i < cellOf_.size())
-        {
-            return cellWalls_[cellOf_[i]];
-        }
-        return labelUList::null();
+        return cellWalls_[input_.procOf[i]][input_.cellOf[i]];
     }
 
     virtual const List<stepCollisions::wallFace>& walls() const
@@ -54,6 +50,32 @@ public:
         return walls_;
     }
 };
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::stepInput::clear()
+{
+    spheres.clear();
+    keys.clear();
+    xEnd.clear();
+    procOf.clear();
+    cellOf.clear();
+    images.clear();
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::stepOutcome::clear()
+{
+    removed.clear();
+    moved.clear();
+    U.clear();
+    omega.clear();
+    displacement.clear();
+    agglomerates.clear();
+    parent.clear();
+    toCentre.clear();
+}
 
 
 namespace Foam
@@ -97,15 +119,66 @@ public:
 } // End namespace Foam
 
 
+namespace
+{
+
+// Spheres between processors: 11 scalars each
+void writeSpheres
+(
+    Foam::Ostream& os,
+    const Foam::UList<Foam::stepCollisions::sphere>& spheres
+)
+{
+    Foam::scalarList data(11*spheres.size());
+    Foam::label k = 0;
+    for (const Foam::stepCollisions::sphere& s : spheres)
+    {
+        data[k++] = s.m;
+        data[k++] = s.r;
+        for (const Foam::vector* v : {&s.x, &s.U, &s.omega})
+        {
+            for (Foam::direction d = 0; d < 3; ++d)
+            {
+                data[k++] = (*v)[d];
+            }
+        }
+    }
+    os  << data;
+}
+
+
+void readSpheres
+(
+    Foam::Istream& is,
+    Foam::DynamicList<Foam::stepCollisions::sphere>& spheres
+)
+{
+    const Foam::scalarList data(is);
+    for (Foam::label k = 0; k < data.size(); k += 11)
+    {
+        spheres.append
+        (
+            Foam::stepCollisions::sphere
+            {
+                data[k],
+                data[k + 1],
+                Foam::vector(data[k + 2], data[k + 3], data[k + 4]),
+                Foam::vector(data[k + 5], data[k + 6], data[k + 7]),
+                Foam::vector(data[k + 8], data[k + 9], data[k + 10])
+            }
+        );
+    }
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::checkCase() const
 {
     const CloudType& cloud = this->owner();
-
-    // Images are translations: periodicTranslations refuses rotational cyclics
-    periodicTranslations(cloud.mesh());
 
     if (!cloud.solution().transient())
     {
@@ -137,6 +210,126 @@ void Foam::CohesiveHardSphere<CloudType>::checkParcel
 
 
 template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
+{
+    const polyMesh& mesh = this->owner().mesh();
+
+    DynamicList<stepCollisions::wallFace> walls;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            forAll(patch, i)
+            {
+                const label facei = patch.start() + i;
+                wallOfFace_.insert(facei, walls.size());
+                walls.append
+                (
+                    stepCollisions::wallFace
+                    {
+                        mesh.faceCentres()[facei],
+                        mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
+                        mesh.faces()[facei].points(mesh.points())
+                    }
+                );
+            }
+        }
+    }
+    meshWalls_.transfer(walls);
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::localWalls
+(
+    List<stepCollisions::wallFace>& walls,
+    labelListList& cellWalls
+) const
+{
+    const List<referredWallFace>& referred = il_->referredWallFaces();
+    const label nMesh = meshWalls_.size();
+
+    walls.setSize(nMesh + referred.size());
+    SubList<stepCollisions::wallFace>(walls, nMesh) = meshWalls_;
+    forAll(referred, i)
+    {
+        const pointField& pts = referred[i].points();
+        const vector area(referred[i].areaNormal(pts));
+        walls[nMesh + i] =
+            stepCollisions::wallFace{referred[i].centre(pts), area/mag(area), pts};
+    }
+
+    const labelListList& dwfil = il_->dwfil();
+    const labelListList& rwfilInverse = il_->rwfilInverse();
+    cellWalls.setSize(dwfil.size());
+    forAll(dwfil, celli)
+    {
+        labelList& cw = cellWalls[celli];
+        cw.setSize(dwfil[celli].size() + rwfilInverse[celli].size());
+        label k = 0;
+        for (const label facei : dwfil[celli])
+        {
+            cw[k++] = wallOfFace_[facei];
+        }
+        for (const label i : rwfilInverse[celli])
+        {
+            cw[k++] = nMesh + i;
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::gatherWalls
+(
+    const List<stepCollisions::wallFace>& walls,
+    const labelListList& cellWalls
+)
+{
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    {
+        UOPstream os(Pstream::masterNo(), pBufs);
+        os  << walls.size();
+        for (const stepCollisions::wallFace& w : walls)
+        {
+            os  << w.centre << w.normal << w.points;
+        }
+        os  << cellWalls;
+    }
+    pBufs.finishedSends();
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    DynamicList<stepCollisions::wallFace> all;
+    for (label proci = 0; proci < Pstream::nProcs(); ++proci)
+    {
+        UIPstream is(proci, pBufs);
+        const label offset = all.size();
+        const label n = readLabel(is);
+        for (label i = 0; i < n; ++i)
+        {
+            stepCollisions::wallFace w;
+            is  >> w.centre >> w.normal >> w.points;
+            all.append(w);
+        }
+        labelListList procCellWalls(is);
+        for (labelList& cw : procCellWalls)
+        {
+            for (label& w : cw)
+            {
+                w += offset;
+            }
+        }
+        stepCellWalls_[proci].transfer(procCellWalls);
+    }
+    stepWalls_.transfer(all);
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 (
     const scalar range
@@ -148,8 +341,7 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
     Info<< "    cohesiveHardSphere: neighbour range " << range << " m" << endl;
 
     // Images are of the nearest period only
-    const periodicTranslations periods(mesh);
-    for (const vector& t : periods.translations())
+    for (const vector& t : periods_.translations())
     {
         if (range > 0.5*mag(t))
         {
@@ -168,14 +360,104 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
     );
     range_ = range;
 
-    const labelListList& dwfil = il_->dwfil();
-    cellWalls_.setSize(mesh.nCells());
-    forAll(dwfil, celli)
+    List<stepCollisions::wallFace> walls;
+    labelListList cellWalls;
+    localWalls(walls, cellWalls);
+    if (Pstream::parRun())
     {
-        cellWalls_[celli].setSize(dwfil[celli].size());
-        forAll(dwfil[celli], i)
+        gatherWalls(walls, cellWalls);
+    }
+    else
+    {
+        stepWalls_.transfer(walls);
+        stepCellWalls_[0].transfer(cellWalls);
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::gather()
+{
+    CloudType& cloud = this->owner();
+    const scalar dt = cloud.solution().trackTime();
+    const label proci = Pstream::myProcNo();
+
+    parcels_.clear();
+    keysBefore_.clear();
+    input_.clear();
+
+    for (parcelType& p : cloud)
+    {
+        checkParcel(p);
+
+        const point x(p.position());
+        if (!std::isfinite(magSqr(x)) || !std::isfinite(magSqr(p.U())))
         {
-            cellWalls_[celli][i] = wallOfFace_[dwfil[celli][i]];
+            FatalErrorInFunction
+                << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+                << ": a parcel at " << x << " has velocity " << p.U()
+                << " (the fluid or the forces upstream of the collisions"
+                << " diverged)" << nl << exit(FatalError);
+        }
+        const labelPair key(p.origProc(), p.origId());
+
+        input_.spheres.append
+        (
+            sphere
+            {
+                p.mass(),
+                0.5*p.d(),
+                x - p.U()*dt,
+                p.U(),
+                p.angularMomentum()/p.momentOfInertia()
+            }
+        );
+        input_.keys.append(key);
+        input_.xEnd.append(x);
+        input_.procOf.append(proci);
+        input_.cellOf.append(p.cell());
+        keysBefore_.append(key);
+        parcels_.append(&p);
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::referImages()
+{
+    // The particles cell by cell: cellOrder_[cellStart_[c] .. cellStart_[c+1])
+    const label nCells = this->owner().mesh().nCells();
+    cellStart_ = 0;
+    cellStart_.setSize(nCells + 1, label(0));
+    for (const label celli : input_.cellOf)
+    {
+        ++cellStart_[celli];
+    }
+    for (label celli = 1; celli <= nCells; ++celli)
+    {
+        cellStart_[celli] += cellStart_[celli - 1];
+    }
+    cellOrder_.setSize(input_.cellOf.size());
+    forAllReverse(input_.cellOf, i)
+    {
+        cellOrder_[--cellStart_[input_.cellOf[i]]] = i;
+    }
+
+    // Every referred cell is one of this processor's seen through a cyclic
+    // transform: its particles' images follow from the lists alone, with
+    // no copies of the particles
+    const globalIndexAndTransform& transforms =
+        this->owner().mesh().globalData().globalTransforms();
+    for (const labelPair& ciat : il_->cellIndexAndTransformToDistribute())
+    {
+        const label celli = transforms.index(ciat);
+        const vector shift
+        (
+            -transforms.transform(transforms.transformIndex(ciat)).t()
+        );
+        for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
+        {
+            input_.images.append(stepCollisions::image{cellOrder_[k], shift});
         }
     }
 }
@@ -184,67 +466,22 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::referParticles()
 {
-    // The particles cell by cell: cellOrder_[cellStart_[c] .. cellStart_[c+1])
-    const label nCells = this->owner().mesh().nCells();
-    cellStart_ = 0;
-    cellStart_.setSize(nCells + 1, label(0));
-    for (const label celli : cellOf_)
-    {
-        ++cellStart_[celli];
-    }
-    for (label celli = 1; celli <= nCells; ++celli)
-    {
-        cellStart_[celli] += cellStart_[celli - 1];
-    }
-    cellOrder_.setSize(cellOf_.size());
-    forAllReverse(cellOf_, i)
-    {
-        cellOrder_[--cellStart_[cellOf_[i]]] = i;
-    }
-
     CloudType& cloud = this->owner();
-    const scalar dt = cloud.solution().trackTime();
     const globalIndexAndTransform& transforms =
         cloud.mesh().globalData().globalTransforms();
 
-    // Undecomposed, every referred cell is one of this processor's seen
-    // through a cyclic transform: its particles' images follow from the
-    // lists alone, with no copies of the particles
-    if (!Pstream::parRun())
+    // This processor's particles that InteractionLists sends anywhere
+    boolList sent(cloud.mesh().nCells(), false);
+    for (const labelPair& ciat : il_->cellIndexAndTransformToDistribute())
     {
-        for
-        (
-            const labelPair& ciat
-          : il_->cellIndexAndTransformToDistribute()
-        )
-        {
-            const label celli = transforms.index(ciat);
-            const vector shift
-            (
-                -transforms.transform(transforms.transformIndex(ciat)).t()
-            );
-            for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
-            {
-                images_.append(stepCollisions::image{cellOrder_[k], shift});
-            }
-        }
-        return;
+        sent[transforms.index(ciat)] = true;
     }
-
-    typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
-
-    // This processor's particles in the cells it refers, by key
-    keyTable localIndex;
-    for
-    (
-        const labelPair& ciat
-      : il_->cellIndexAndTransformToDistribute()
-    )
+    exported_.clear();
+    forAll(input_.cellOf, i)
     {
-        const label celli = transforms.index(ciat);
-        for (label k = cellStart_[celli]; k < cellStart_[celli + 1]; ++k)
+        if (sent[input_.cellOf[i]])
         {
-            localIndex.set(keys_[cellOrder_[k]], cellOrder_[k]);
+            exported_.append(i);
         }
     }
 
@@ -253,46 +490,380 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles()
     il_->sendReferredData(cloud.cellOccupancy(), pBufs);
     il_->receiveReferredData(pBufs, startOfRequests);
 
-    // A referred particle is an image of one of this processor's, or of a
-    // halo sphere met before, or a new halo sphere
-    keyTable haloIndex;
+    seenKeys_.clear();
+    seenAt_.clear();
     for (const IDLList<parcelType>& refCell : il_->referredParticles())
     {
         for (const parcelType& q : refCell)
         {
-            const labelPair key(q.origProc(), q.origId());
-            const point x(q.position());
-
-            label j = localIndex.lookup(key, -1);
-            if (j >= 0)
-            {
-                images_.append(stepCollisions::image{j, x - xEnd_[j]});
-                continue;
-            }
-
-            j = haloIndex.lookup(key, -1);
-            if (j >= 0)
-            {
-                const stepCollisions::sphere& s = spheres_[j];
-                images_.append(stepCollisions::image{j, x - (s.x + s.U*dt)});
-                continue;
-            }
-
-            haloIndex.insert(key, spheres_.size());
-            keys_.append(key);
-            spheres_.append
-            (
-                stepCollisions::sphere
-                {
-                    q.mass(),
-                    0.5*q.d(),
-                    x - q.U()*dt,
-                    q.U(),
-                    q.angularMomentum()/q.momentOfInertia()
-                }
-            );
+            seenKeys_.append(labelPair(q.origProc(), q.origId()));
+            seenAt_.append(q.position());
         }
     }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
+{
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    {
+        UOPstream os(Pstream::masterNo(), pBufs);
+        writeSpheres(os, input_.spheres);
+        os  << input_.keys << input_.xEnd << input_.cellOf << exported_
+            << seenKeys_ << seenAt_;
+    }
+    pBufs.finishedSends();
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    input_.clear();
+    input_.offsets.setSize(nProcs + 1);
+
+    // A referred particle is one that some processor exported, seen either
+    // directly (across a processor patch) or as a periodic image
+    typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
+    keyTable exportedIndex;
+    List<List<labelPair>> seenKeys(nProcs);
+    List<List<point>> seenAt(nProcs);
+
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        UIPstream is(proci, pBufs);
+        const label offset = input_.spheres.size();
+        input_.offsets[proci] = offset;
+
+        readSpheres(is, input_.spheres);
+        const List<labelPair> keys(is);
+        const List<point> xEnd(is);
+        const labelList cellOf(is);
+        const labelList exported(is);
+        is  >> seenKeys[proci] >> seenAt[proci];
+
+        input_.keys.append(keys);
+        input_.xEnd.append(xEnd);
+        input_.cellOf.append(cellOf);
+        input_.procOf.resize(input_.spheres.size(), proci);
+        for (const label i : exported)
+        {
+            exportedIndex.set(keys[i], offset + i);
+        }
+    }
+    input_.offsets[nProcs] = input_.spheres.size();
+
+    const List<vector>& translations = periods_.translations();
+    HashSet<labelPair, labelPair::Hash<>> imaged;
+    forAll(seenKeys, proci)
+    {
+        forAll(seenKeys[proci], k)
+        {
+            const label i = exportedIndex.lookup(seenKeys[proci][k], -1);
+            if (i < 0)
+            {
+                FatalErrorInFunction
+                    << "Particle " << seenKeys[proci][k] << " referred to"
+                    << " processor " << proci << " was sent by none"
+                    << exit(FatalError);
+            }
+
+            // The period the copy is seen across, none for a direct one
+            const vector shift(seenAt[proci][k] - input_.xEnd[i]);
+            label nearest = -1;
+            scalar distance = mag(shift);
+            forAll(translations, t)
+            {
+                const scalar d = mag(shift - translations[t]);
+                if (d < distance)
+                {
+                    nearest = t;
+                    distance = d;
+                }
+            }
+            if (nearest < 0)
+            {
+                continue;
+            }
+            if (distance > 1e-6*mag(translations[nearest]))
+            {
+                FatalErrorInFunction
+                    << "Particle " << seenKeys[proci][k] << " referred to"
+                    << " processor " << proci << " at "
+                    << seenAt[proci][k] << " is no periodic image of its"
+                    << " position " << input_.xEnd[i] << exit(FatalError);
+            }
+            if (imaged.insert(labelPair(i, nearest)))
+            {
+                input_.images.append
+                (
+                    stepCollisions::image{i, translations[nearest]}
+                );
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+Foam::stepCollisions::counts
+Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
+{
+    stepCollisions& step = *step_;
+    step.run(dt, input_.spheres, input_.keys, input_.images);
+
+    for (stepOutcome& o : outcomes_)
+    {
+        o.clear();
+    }
+
+    const label nGiven = input_.xEnd.size();
+    for (label i = 0; i < nGiven; ++i)
+    {
+        const label proci = input_.procOf[i];
+        stepOutcome& o = outcomes_[proci];
+        const label local = i - input_.offsets[proci];
+
+        if (!step.alive(i))
+        {
+            o.removed.append(local);
+        }
+        else if (step.changed(i))
+        {
+            const sphere s(step.final(i));
+            o.moved.append(local);
+            o.U.append(s.U);
+            o.omega.append(s.omega);
+            o.displacement.append(s.x - input_.xEnd[i]);
+        }
+    }
+
+    // Each agglomerate goes in at its parent of the smallest key
+    for (label k = nGiven; k < step.size(); ++k)
+    {
+        if (step.alive(k))
+        {
+            const sphere s(step.final(k));
+            const stepCollisions::image o(step.origin(k));
+            const label proci = input_.procOf[o.index];
+            stepOutcome& out = outcomes_[proci];
+            out.agglomerates.append(s);
+            out.parent.append(o.index - input_.offsets[proci]);
+            out.toCentre.append(s.x - (input_.xEnd[o.index] + o.shift));
+        }
+    }
+
+    return step.stepCounts();
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::scatterOutcomes()
+{
+    PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+    if (Pstream::master())
+    {
+        forAll(outcomes_, proci)
+        {
+            const stepOutcome& o = outcomes_[proci];
+            UOPstream os(proci, pBufs);
+            os  << o.removed << o.moved << o.U << o.omega << o.displacement;
+            writeSpheres(os, o.agglomerates);
+            os  << o.parent << o.toCentre;
+        }
+    }
+    pBufs.finishedSends();
+
+    stepOutcome& o = outcomes_[Pstream::myProcNo()];
+    o.clear();
+    UIPstream is(Pstream::masterNo(), pBufs);
+    is  >> o.removed >> o.moved >> o.U >> o.omega >> o.displacement;
+    readSpheres(is, o.agglomerates);
+    is  >> o.parent >> o.toCentre;
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
+{
+    CloudType& cloud = this->owner();
+    List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
+
+    forAll(o.moved, k)
+    {
+        parcelType& p = *parcels_[o.moved[k]];
+        p.U() = o.U[k];
+        p.angularMomentum() = p.momentOfInertia()*o.omega[k];
+        mover_.add(p, o.displacement[k]);
+    }
+
+    injectedKeys_.clear();
+    DynamicList<parcelType*> agglomerates;
+    forAll(o.agglomerates, k)
+    {
+        parcelType& p = injector_.inject
+        (
+            o.agglomerates[k],
+            *parcels_[o.parent[k]],
+            o.toCentre[k]
+        );
+        agglomerates.append(&p);
+        injectedKeys_.append(labelPair(p.origProc(), p.origId()));
+    }
+
+    // The occupancy holds no removed parcel and every new one (as after
+    // the cloud's own injection, moved parcels keep their old cells until
+    // the cloud rebuilds it); parcels that leave for another processor
+    // make a decomposed run rebuild it
+    removedKeys_.clear();
+    for (const label i : o.removed)
+    {
+        parcelType& p = *parcels_[i];
+        DynamicList<parcelType*>& cellParcels = occupancy[p.cell()];
+        const label k = cellParcels.find(&p);
+        cellParcels[k] = cellParcels.last();
+        cellParcels.remove();
+        removedKeys_.append(keysBefore_[i]);
+        injector_.remove(p);
+    }
+
+    const label stopped = mover_.move();
+    if (stopped)
+    {
+        WarningInFunction
+            << stopped << " particles met a boundary while moved to the new"
+            << " ends of their paths, and stopped there" << endl;
+    }
+
+    if (Pstream::parRun())
+    {
+        for (DynamicList<parcelType*>& cellParcels : occupancy)
+        {
+            cellParcels.clear();
+        }
+        for (parcelType& p : cloud)
+        {
+            occupancy[p.cell()].append(&p);
+        }
+    }
+    else
+    {
+        for (parcelType* pPtr : agglomerates)
+        {
+            occupancy[pPtr->cell()].append(pPtr);
+        }
+    }
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::CohesiveHardSphere<CloudType>::cloudMass() const
+{
+    // Compensated: the books hold to 1e-12 on any number of parcels
+    scalar sum = 0;
+    scalar carry = 0;
+    for (const parcelType& p : this->owner())
+    {
+        const scalar y = p.nParticle()*p.mass() - carry;
+        const scalar t = sum + y;
+        carry = (t - sum) - y;
+        sum = t;
+    }
+    return returnReduce(sum, sumOp<scalar>());
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::checkBooks
+(
+    const label nBefore,
+    const scalar massBefore,
+    const label agglomerations
+)
+{
+    const CloudType& cloud = this->owner();
+    const label nAfter = returnReduce(cloud.size(), sumOp<label>());
+    const scalar massAfter = cloudMass();
+
+    if
+    (
+        nAfter == nBefore - agglomerations
+     && mag(massAfter - massBefore) <= 1e-12*massBefore
+    )
+    {
+        return;
+    }
+
+    // Which particles: the keys before and after, on every processor
+    const label nProcs = Pstream::nProcs();
+    const label proci = Pstream::myProcNo();
+    List<List<labelPair>> before(nProcs), removed(nProcs), injected(nProcs);
+    List<List<labelPair>> after(nProcs);
+    before[proci] = keysBefore_;
+    removed[proci] = removedKeys_;
+    injected[proci] = injectedKeys_;
+    for (const parcelType& p : cloud)
+    {
+        after[proci].append(labelPair(p.origProc(), p.origId()));
+    }
+    for (List<List<labelPair>>* keys : {&before, &removed, &injected, &after})
+    {
+        Pstream::gatherList(*keys);
+    }
+
+    OStringStream missing;
+    OStringStream duplicated;
+    if (Pstream::master())
+    {
+        typedef HashTable<label, labelPair, labelPair::Hash<>> keyCount;
+        keyCount expected;
+        keyCount found;
+        HashTable<label, labelPair, labelPair::Hash<>> where;
+        forAll(before, i)
+        {
+            for (const labelPair& k : before[i]) { ++expected(k); where.set(k, i); }
+            for (const labelPair& k : removed[i]) { --expected(k); }
+            for (const labelPair& k : injected[i]) { ++expected(k); where.set(k, i); }
+            for (const labelPair& k : after[i]) { ++found(k); }
+        }
+        forAllConstIters(expected, iter)
+        {
+            const label n = found.lookup(iter.key(), 0);
+            if (n < iter.val())
+            {
+                missing<< ' ' << iter.key() << " (processor "
+                    << where[iter.key()] << ')';
+            }
+        }
+        forAllConstIters(found, iter)
+        {
+            if (iter.val() > expected.lookup(iter.key(), 0))
+            {
+                duplicated<< ' ' << iter.key() << " x" << iter.val();
+            }
+        }
+    }
+
+    const Time& time = cloud.db().time();
+    FatalErrorInFunction
+        << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+        << ": the books of step " << time.timeIndex() << " (time "
+        << time.timeName() << ") do not hold: " << nBefore
+        << " parcels before, " << agglomerations << " agglomerations, "
+        << nAfter << " parcels after (expected "
+        << nBefore - agglomerations << "); mass " << massBefore
+        << " kg before, " << massAfter << " kg after." << nl
+        << "Parcels per processor, before -> after:";
+    forAll(before, i)
+    {
+        FatalError<< ' ' << before[i].size() << " -> " << after[i].size();
+    }
+    FatalError
+        << nl << "Particles (origProc origId) missing:" << missing.str().c_str()
+        << nl << "Particles duplicated:" << duplicated.str().c_str()
+        << nl << exit(FatalError);
 }
 
 
@@ -363,21 +934,26 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     law_(this->coeffDict()),
     mover_(owner),
     injector_(owner, mover_),
+    periods_(owner.mesh()),
     il_(),
     range_(0),
-    walls_(),
+    meshWalls_(),
     wallOfFace_(),
-    cellWalls_(),
+    stepWalls_(),
+    stepCellWalls_(Pstream::nProcs()),
     parcels_(),
-    cellOf_(),
+    keysBefore_(),
+    input_(),
+    seenKeys_(),
+    seenAt_(),
+    exported_(),
     cellStart_(),
     cellOrder_(),
-    spheres_(),
-    xEnd_(),
-    keys_(),
-    images_(),
-    wallSource_(new cellWallFaces(cellOf_, cellWalls_, walls_)),
+    wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
     step_(new stepCollisions(law_, *wallSource_)),
+    outcomes_(Pstream::nProcs()),
+    removedKeys_(),
+    injectedKeys_(),
     collisions_(0),
     bounces_(0),
     agglomerations_(0),
@@ -400,29 +976,14 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("repeats", repeats_);
     this->getModelProperty("wallCollisions", wallCollisions_);
 
-    const polyMesh& mesh = owner.mesh();
-    DynamicList<stepCollisions::wallFace> walls;
-    for (const polyPatch& patch : mesh.boundaryMesh())
+    collectMeshWalls();
+
+    if (Pstream::parRun())
     {
-        if (isA<wallPolyPatch>(patch))
-        {
-            forAll(patch, i)
-            {
-                const label facei = patch.start() + i;
-                wallOfFace_.insert(facei, walls.size());
-                walls.append
-                (
-                    stepCollisions::wallFace
-                    {
-                        mesh.faceCentres()[facei],
-                        mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
-                        mesh.faces()[facei].points(mesh.points())
-                    }
-                );
-            }
-        }
+        Info<< "    cohesiveHardSphere: decomposed in " << Pstream::nProcs()
+            << ": the master collides the whole cloud, each processor tracks"
+            << " its own" << endl;
     }
-    walls_.transfer(walls);
 
     if (Pstream::master())
     {
@@ -453,6 +1014,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     law_(cm.law_),
     mover_(const_cast<CloudType&>(cm.owner())),
     injector_(const_cast<CloudType&>(cm.owner()), mover_),
+    periods_(cm.periods_),
     file_(cm.file_)
 {
     NotImplemented;
@@ -465,63 +1027,26 @@ template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::collide()
 {
     CloudType& cloud = this->owner();
-    const polyMesh& mesh = cloud.mesh();
     const scalar dt = cloud.solution().trackTime();
-
-    List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
 
     // With the debug switch on, where the step's time goes
     phaseTimer timer(debug);
 
-    // The step's particles at the start of their straight paths through the
-    // step, in the cloud's order (the order of their storage)
-    parcels_.clear();
-    cellOf_.clear();
-    spheres_.clear();
-    xEnd_.clear();
-    keys_.clear();
-    images_.clear();
+    const label nBefore = returnReduce(cloud.size(), sumOp<label>());
+    const scalar massBefore = cloudMass();
 
-    scalar rMax = 0;
-    scalar UMax = 0;
-    for (parcelType& p : cloud)
-    {
-        checkParcel(p);
-
-        const point x(p.position());
-        if (!std::isfinite(magSqr(x)) || !std::isfinite(magSqr(p.U())))
-        {
-            FatalErrorInFunction
-                << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
-                << ": a parcel at " << x << " has velocity " << p.U()
-                << " (the fluid or the forces upstream of the collisions"
-                << " diverged)" << nl << exit(FatalError);
-        }
-        const scalar r = 0.5*p.d();
-        spheres_.append
-        (
-            stepCollisions::sphere
-            {
-                p.mass(),
-                r,
-                x - p.U()*dt,
-                p.U(),
-                p.angularMomentum()/p.momentOfInertia()
-            }
-        );
-        xEnd_.append(x);
-        keys_.append(labelPair(p.origProc(), p.origId()));
-        parcels_.append(&p);
-        cellOf_.append(p.cell());
-
-        rMax = max(rMax, r);
-        UMax = max(UMax, mag(p.U()));
-    }
-    const label n = parcels_.size();
+    gather();
     timer.lap("gather");
 
     // Reach within the step: contact plus both particles' paths, doubled
     // for paths changed by collisions; the same on every processor
+    scalar rMax = 0;
+    scalar UMax = 0;
+    for (const sphere& s : input_.spheres)
+    {
+        rMax = max(rMax, s.r);
+        UMax = max(UMax, mag(s.U));
+    }
     reduce(rMax, maxOp<scalar>());
     reduce(UMax, maxOp<scalar>());
     const scalar range = 2*rMax + 4*UMax*dt;
@@ -533,102 +1058,39 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    // Spheres after this processor's are halo spheres, copies of the
-    // neighbouring processors' particles
-    if (il_.valid() && (Pstream::parRun() || il_->ril().size()))
+    stepCollisions::counts counts;
+    if (!il_.valid())
+    {
+        // No particle on any processor
+    }
+    else if (Pstream::parRun())
     {
         referParticles();
-    }
-    const label nGiven = spheres_.size();
-    timer.lap("neighbours");
-
-    stepCollisions& step = *step_;
-    step.run(dt, spheres_, keys_, n, images_);
-    timer.lap("events");
-
-    // This processor's particles that collided: new velocity and spin, and
-    // moved to where their new paths end
-    DynamicList<parcelType*> parents;
-    for (label i = 0; i < n; ++i)
-    {
-        parcelType& p = *parcels_[i];
-
-        if (!step.alive(i))
+        gatherSpheres();
+        timer.lap("refer");
+        if (Pstream::master())
         {
-            parents.append(&p);
+            counts = runStep(dt);
         }
-        else if (step.changed(i))
-        {
-            const stepCollisions::sphere s(step.final(i));
-            p.U() = s.U;
-            p.angularMomentum() = p.momentOfInertia()*s.omega;
-            mover_.add(p, s.x - xEnd_[i]);
-        }
-    }
-
-    // Agglomerates, each on the processor of its parent of the smallest key
-    DynamicList<parcelType*> agglomerates;
-    for (label k = nGiven; k < step.size(); ++k)
-    {
-        if (step.alive(k) && step.owned(k))
-        {
-            const stepCollisions::sphere s(step.final(k));
-            const stepCollisions::image o(step.origin(k));
-            agglomerates.append
-            (
-                &injector_.inject
-                (
-                    s,
-                    *parcels_[o.index],
-                    s.x - (xEnd_[o.index] + o.shift)
-                )
-            );
-        }
-    }
-
-    // The occupancy holds no removed parcel and every new one (as after
-    // the cloud's own injection, moved parcels keep their old cells until
-    // the cloud rebuilds it); parcels that leave for another processor
-    // make a decomposed run rebuild it
-    for (parcelType* pPtr : parents)
-    {
-        DynamicList<parcelType*>& cellParcels = occupancy[pPtr->cell()];
-        const label k = cellParcels.find(pPtr);
-        cellParcels[k] = cellParcels.last();
-        cellParcels.remove();
-        injector_.remove(*pPtr);
-    }
-
-    const label stopped = mover_.move();
-    if (stopped)
-    {
-        WarningInFunction
-            << stopped << " particles met a boundary while moved to the new"
-            << " ends of their paths, and stopped there" << endl;
-    }
-
-    if (Pstream::parRun())
-    {
-        for (DynamicList<parcelType*>& cellParcels : occupancy)
-        {
-            cellParcels.clear();
-        }
-        for (parcelType& p : cloud)
-        {
-            occupancy[p.cell()].append(&p);
-        }
+        timer.lap("events");
+        scatterOutcomes();
+        timer.lap("scatter");
+        apply(outcomes_[Pstream::myProcNo()]);
     }
     else
     {
-        for (parcelType* pPtr : agglomerates)
+        if (il_->ril().size())
         {
-            occupancy[pPtr->cell()].append(pPtr);
+            referImages();
         }
+        input_.offsets = labelList({0, input_.spheres.size()});
+        timer.lap("refer");
+        counts = runStep(dt);
+        timer.lap("events");
+        apply(outcomes_[0]);
     }
+    timer.lap("apply");
 
-    timer.lap("update");
-
-    stepCollisions::counts counts(step.stepCounts());
     for
     (
         label* count
@@ -640,6 +1102,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         reduce(*count, sumOp<label>());
     }
 
+    checkBooks(nBefore, massBefore, counts.agglomerations);
     writeCounts(counts);
     timer.lap("counters");
 }

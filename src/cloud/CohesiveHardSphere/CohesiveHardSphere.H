@@ -20,26 +20,37 @@ Description
     collided in time order (stepCollisions) by the cohesiveHardSphereLaw:
     - each particle is taken to have moved in a straight line at its
       velocity over the step, from x - U dt to x;
-    - neighbours are those within reach in the step, found cell by cell
-      through OpenFOAM's InteractionLists, which also refer the periodic
-      images of particles across cyclic patches; its range (twice the
-      largest radius plus four times the largest displacement per step,
-      with 50% headroom) grows by itself when needed. Each step a pair of
-      cells is searched only if their gap is within reach of the relative
-      motion of their particles (twice the largest radius plus twice the
-      largest relative displacement in the step), so particles that move
-      together in a fast flow search no further than slow ones;
-    - particles that collided are moved to where their new paths end;
-      agglomerates replace their parents as new parcels
-      (AgglomerateInjector);
+    - candidates are the particles whose swept paths can meet
+      (sweptBoxGrid); OpenFOAM's InteractionLists, built for a range of
+      twice the largest radius plus four times the largest displacement per
+      step (with 50% headroom, grown when needed), refer the periodic images
+      of particles across cyclic patches and the wall faces near each cell,
+      those beyond cyclic and processor patches included;
+    - particles that collided are moved by OpenFOAM's tracking to where
+      their new paths end (ParcelMover); agglomerates replace their parents
+      as new parcels (AgglomerateInjector);
     - walls: a particle's surface, not its centre, touches a wall face
       (smooth, restitution 1, no adhesion, as in the paper). A particle that
       moves more than its radius towards a wall in one step reaches it with
       its centre in the cloud's own tracking first, where the cloud's
       patchInteractionModel acts (rebound with e = 1 matches).
 
+    A decomposed run collides the whole cloud in one event sequence: every
+    processor sends its particles, the wall faces near them and the
+    periodic images InteractionLists refers to it to the master, which runs
+    the step as a serial run would and returns to each processor the new
+    states of its particles and the agglomerates whose parent of the
+    smallest key it holds. Chains of events across processors, walls beside
+    processor patches and corners of periodic boxes are then the serial
+    ones on every decomposition; the events are serial, the tracking stays
+    parallel.
+
+    After every step the parcel and mass books are checked over all
+    processors (parcels after = parcels before - agglomerations, mass to
+    1e-12); when they do not hold the run stops, naming the step, the
+    processors and the particles (origProc, origId) missing or duplicated.
+
     Every parcel must be one particle (parcelBasisType fixed, nParticle 1).
-    Serial runs only, for now: a decomposed run stops.
 
     Cumulative counts of collisions, bounces, agglomerations, repeats (the
     paper reading of Eq. 21) and wall collisions are written every step to
@@ -108,8 +119,55 @@ private:
 
     // Private data types
 
-        //- Wall faces near the step's particles, from the cell structure
+        typedef stepCollisions::sphere sphere;
+
+        //- Wall faces near the step's spheres, by processor and cell
         class cellWallFaces;
+
+        //- The step's given spheres: on a processor its own, on the master
+        //  of a decomposed run every processor's, one block a processor
+        struct stepInput
+        {
+            //- Spheres at the start of their straight paths, their keys
+            //  and where the tracking left them
+            DynamicList<sphere> spheres;
+            DynamicList<labelPair> keys;
+            DynamicList<point> xEnd;
+
+            //- Processor and cell of each sphere
+            DynamicList<label> procOf;
+            DynamicList<label> cellOf;
+
+            //- Periodic images
+            DynamicList<stepCollisions::image> images;
+
+            //- Index of the first sphere of each processor, and the total
+            labelList offsets;
+
+            void clear();
+        };
+
+        //- What the step does to one processor's particles
+        struct stepOutcome
+        {
+            //- Parents of agglomerates (indices of the processor's spheres)
+            DynamicList<label> removed;
+
+            //- Particles that collided: new velocity and spin, and the move
+            //  to where the new path ends
+            DynamicList<label> moved;
+            DynamicList<vector> U;
+            DynamicList<vector> omega;
+            DynamicList<vector> displacement;
+
+            //- Agglomerates to inject at a parent, and the move from there
+            //  to the agglomerate's centre
+            DynamicList<sphere> agglomerates;
+            DynamicList<label> parent;
+            DynamicList<vector> toCentre;
+
+            void clear();
+        };
 
 
     // Private data
@@ -123,37 +181,56 @@ private:
         //- Puts agglomerates into the cloud
         AgglomerateInjector<CloudType> injector_;
 
+        //- Translations onto the periodic images
+        const periodicTranslations periods_;
+
         //- Direct and referred neighbour cells, built on first need
         autoPtr<InteractionLists<parcelType>> il_;
 
         //- The range il_ was built for [m]
         scalar range_;
 
-        //- Wall faces of the mesh
-        List<stepCollisions::wallFace> walls_;
+        //- Wall faces of this processor's mesh
+        List<stepCollisions::wallFace> meshWalls_;
 
-        //- Index in walls_ of a wall face of the mesh
+        //- Index in meshWalls_ of a wall face of the mesh
         Map<label> wallOfFace_;
 
-        //- Wall faces in range of each cell: indices into walls_
-        labelListList cellWalls_;
+        //- The wall faces the step's spheres may touch, and those in range
+        //  of each cell of each processor (indices into stepWalls_)
+        List<stepCollisions::wallFace> stepWalls_;
+        List<labelListList> stepCellWalls_;
 
-        //- The step's particles, their cells, their spheres at the start of
-        //  their straight paths, where the tracking left them, their keys,
-        //  and the periodic images; kept between steps for their storage
+        //- This processor's particles of the step, in the cloud's order,
+        //  and their keys
         DynamicList<parcelType*> parcels_;
-        DynamicList<label> cellOf_;
-        DynamicList<stepCollisions::sphere> spheres_;
-        DynamicList<point> xEnd_;
-        DynamicList<labelPair> keys_;
-        DynamicList<stepCollisions::image> images_;
+        DynamicList<labelPair> keysBefore_;
+
+        //- The step's spheres (kept between steps for their storage)
+        stepInput input_;
+
+        //- Particles referred to this processor: keys and positions
+        DynamicList<labelPair> seenKeys_;
+        DynamicList<point> seenAt_;
+
+        //- This processor's particles in the cells it refers to others
+        DynamicList<label> exported_;
 
         //- The particles cell by cell, for the referred cells
         labelList cellStart_;
         labelList cellOrder_;
-        //- The walls near each particle, and the step's events
+
+        //- The walls near each sphere, and the step's events (run on the
+        //  master of a decomposed run)
         autoPtr<cellWallFaces> wallSource_;
         autoPtr<stepCollisions> step_;
+
+        //- What the step does to each processor's particles
+        List<stepOutcome> outcomes_;
+
+        //- Keys of the parcels removed and injected in the step
+        DynamicList<labelPair> removedKeys_;
+        DynamicList<labelPair> injectedKeys_;
 
         //- Cumulative counts
         label collisions_;
@@ -171,16 +248,67 @@ private:
         //- Stop where the model cannot serve
         void checkCase() const;
 
-        //- Build il_ and the lists from it for at least this range
-        void buildInteractionLists(const scalar range);
-
-        //- Refer the particles near cyclic and processor patches: periodic
-        //  images of this processor's and halo spheres of the neighbours'
-        //  (appended to keys_, spheres_, images_)
-        void referParticles();
-
         //- Stop on parcels of more than one particle
         void checkParcel(const parcelType& p) const;
+
+        //- The wall faces of the mesh
+        void collectMeshWalls();
+
+        //- Build il_ for at least this range, and the wall lists from it
+        void buildInteractionLists(const scalar range);
+
+        //- The wall faces in range of this processor's cells: its own and
+        //  those InteractionLists refers (beyond cyclic and processor
+        //  patches, in this processor's frame)
+        void localWalls
+        (
+            List<stepCollisions::wallFace>& walls,
+            labelListList& cellWalls
+        ) const;
+
+        //- Gather every processor's walls on the master
+        void gatherWalls
+        (
+            const List<stepCollisions::wallFace>& walls,
+            const labelListList& cellWalls
+        );
+
+        //- This processor's particles as spheres at the start of their
+        //  paths (phase: gather)
+        void gather();
+
+        //- Undecomposed: the periodic images, from the lists alone
+        void referImages();
+
+        //- Decomposed: the particles InteractionLists refers to this
+        //  processor, to be made images of on the master
+        void referParticles();
+
+        //- Decomposed: every processor's spheres on the master, and the
+        //  images from what each was referred
+        void gatherSpheres();
+
+        //- Run the step on input_ and sort what it does by processor
+        //  (phase: events)
+        stepCollisions::counts runStep(const scalar dt);
+
+        //- Decomposed: each processor's outcome from the master
+        void scatterOutcomes();
+
+        //- Apply this processor's outcome: parcels changed, moved,
+        //  injected and removed; the occupancy mended (phase: apply)
+        void apply(const stepOutcome& outcome);
+
+        //- Mass of the cloud over all processors
+        scalar cloudMass() const;
+
+        //- Stop when the step's parcel and mass books do not hold
+        void checkBooks
+        (
+            const label nBefore,
+            const scalar massBefore,
+            const label agglomerations
+        );
 
         //- Write the counters: file, log, output properties
         void writeCounts(const stepCollisions::counts& step);

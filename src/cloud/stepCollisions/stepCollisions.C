@@ -102,31 +102,42 @@ void Foam::stepCollisions::neighboursOf
 {
     nbrs.clear();
 
-    // Where sphere i is seen: itself and the images of the given spheres
-    // behind it (an agglomerate's parents), each by its shift
+    // Where sphere i is seen: itself, the frames of the spheres behind it
+    // (an agglomerate's parents, which may have met across a periodic
+    // boundary) and the images of the given ones, each by its shift in i's
+    // frame
     DynamicList<vector> shifts(1, Zero);
-    DynamicList<label> pending(1, i);
+    DynamicList<image> pending(1, image{i, Zero});
+    auto addShift = [&shifts](const vector& s)
+    {
+        if (!shifts.found(s))
+        {
+            shifts.append(s);
+        }
+    };
     while (pending.size())
     {
-        const label j = pending.remove();
-        if (j < nStart_)
+        const image j(pending.remove());
+        addShift(j.shift);
+        if (j.index < nStart_)
         {
-            const auto iter = imageShifts_.cfind(j);
+            const auto iter = imageShifts_.cfind(j.index);
             if (iter.found())
             {
                 for (const vector& s : *iter)
                 {
-                    if (!shifts.found(s))
-                    {
-                        shifts.append(s);
-                    }
+                    addShift(j.shift + s);
                 }
             }
         }
         else
         {
-            pending.append(parents_[j].first());
-            pending.append(parents_[j].second());
+            const labelPair& parents = parents_[j.index];
+            pending.append(image{parents.first(), j.shift});
+            pending.append
+            (
+                image{parents.second(), j.shift - parentShift_[j.index]}
+            );
         }
     }
 
@@ -250,17 +261,13 @@ void Foam::stepCollisions::collidePair(const event& ev)
     const label b = ev.b;
     const scalar t = ev.time;
 
-    // The processor that owns the sphere of the smaller key counts
-    const label first = key_[a] < key_[b] ? a : b;
-    counts& counted = owned_[first] ? counts_ : uncounted_;
-
     if
     (
         nCollided_[a] >= maxCollisionsPerSphere
      || nCollided_[b] >= maxCollisionsPerSphere
     )
     {
-        ++counted.capped;
+        ++counts_.capped;
         return;
     }
 
@@ -271,24 +278,24 @@ void Foam::stepCollisions::collidePair(const event& ev)
 
     if (mag(p2.x - p1.x) < (1 - 1e-9)*(p1.r + p2.r))
     {
-        ++counted.overlapping;
+        ++counts_.overlapping;
     }
 
     const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
 
-    ++counted.collisions;
-    counted.repeats += result.repeats;
+    ++counts_.collisions;
+    counts_.repeats += result.repeats;
 
     if (result.agglomerated)
     {
-        ++counted.agglomerations;
+        ++counts_.agglomerations;
 
         // Copies first: append may move the lists' storage
         const label k = spheres_.size();
         const label host = host_[a];
         const label nCollided = max(nCollided_[a], nCollided_[b]) + 1;
-        const labelPair key(key_[first]);
-        const bool owned = owned_[first];
+        // An agglomerate takes the smaller key of its parents
+        const labelPair key(key_[a] < key_[b] ? key_[a] : key_[b]);
 
         spheres_.append(result.agglomerate);
         tLast_.append(t);
@@ -300,7 +307,6 @@ void Foam::stepCollisions::collidePair(const event& ev)
         parentShift_.append(ev.shift);
         host_.append(host);
         key_.append(key);
-        owned_.append(owned);
         lastPartner_.append(-1);
         lastTime_.append(-1);
         pathItem_.append(-1);
@@ -316,7 +322,7 @@ void Foam::stepCollisions::collidePair(const event& ev)
         return;
     }
 
-    ++counted.bounces;
+    ++counts_.bounces;
 
     sphere& s1 = spheres_[a];
     s1.x = p1.x;
@@ -348,11 +354,9 @@ void Foam::stepCollisions::collideWall(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
-    counts& counted = owned_[a] ? counts_ : uncounted_;
-
     if (nCollided_[a] >= maxCollisionsPerSphere)
     {
-        ++counted.capped;
+        ++counts_.capped;
         return;
     }
 
@@ -365,7 +369,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
     tLast_[a] = t;
     ++version_[a];
     ++nCollided_[a];
-    ++counted.wallCollisions;
+    ++counts_.wallCollisions;
 
     queueAll(a, t);
 }
@@ -378,7 +382,6 @@ void Foam::stepCollisions::run
     const scalar deltaT,
     DynamicList<sphere>& start,
     DynamicList<labelPair>& keys,
-    const label nOwned,
     const UList<image>& images
 )
 {
@@ -386,13 +389,9 @@ void Foam::stepCollisions::run
     deltaT_ = deltaT;
     nStart_ = n;
     counts_ = counts();
-    uncounted_ = counts();
 
     spheres_.swap(start);
     key_.swap(keys);
-    owned_.clear();
-    owned_.setSize(n, false);
-    SubList<bool>(owned_, nOwned) = true;
     host_.clear();
     host_.setSize(n);
     forAll(host_, i)

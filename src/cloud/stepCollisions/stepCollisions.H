@@ -37,12 +37,12 @@ Description
     face polygon, widened by the sphere's radius; it rebounds smoothly with
     restitution 1, keeping its spin (Kosinski & Hoffmann, Section 7).
 
-    In a decomposed run the given spheres are this processor's and, after
-    them, copies of its neighbours' (halo spheres), which collide alike.
     Each sphere carries a key unique over all processors (origProc,
-    origId); an event is counted on the processor that owns the sphere of
-    the smaller key (an agglomerate has the smallest key of its parents),
-    so that a pair across a processor boundary is counted once.
+    origId); an agglomerate has the smallest key of its parents, and
+    origin() names the given sphere of that key, so that the agglomerate
+    is put into the cloud in one place whatever the order of the spheres.
+    The given spheres are the whole cloud: a decomposed run gathers every
+    processor's spheres into one run (CohesiveHardSphere).
 
     Pairs that overlap when found are collided at once if approaching, and
     left to separate otherwise; likewise a sphere overlapping a wall. No
@@ -196,9 +196,8 @@ private:
         //- The given sphere whose frame and walls a sphere uses
         DynamicList<label> host_;
 
-        //- Key of each sphere, and whether this processor owns it
+        //- Key of each sphere
         DynamicList<labelPair> key_;
-        DynamicList<bool> owned_;
 
         //- The last partner and time of each sphere (no re-collision of a
         //  pair the law left approaching, as with agglomeration off)
@@ -221,9 +220,8 @@ private:
         std::priority_queue<event, std::vector<event>, std::greater<event>>
             queue_;
 
-        //- Counts of this processor's events, and of those another counts
+        //- Counts of the step's events
         counts counts_;
-        counts uncounted_;
 
 
     // Private Member Functions
@@ -340,8 +338,8 @@ public:
     // Member Functions
 
         //- Process every contact of a step of length deltaT, for the
-        //  spheres at its start, their keys and the images of some of them;
-        //  the first nOwned are this processor's. Takes the storage of
+        //  spheres at its start, their keys and the images of some of
+        //  them. Takes the storage of
         //  start and keys in exchange for its own (their contents are then
         //  undefined), so that no step copies them.
         void run
@@ -349,7 +347,6 @@ public:
             const scalar deltaT,
             DynamicList<sphere>& start,
             DynamicList<labelPair>& keys,
-            const label nOwned,
             const UList<image>& images
         );
 
@@ -372,13 +369,6 @@ public:
         bool changed(const label i) const
         {
             return version_[i] > 0;
-        }
-
-        //- Whether this processor owns sphere i (given spheres: the first
-        //  nOwned; an agglomerate: with its parent of the smaller key)
-        bool owned(const label i) const
-        {
-            return owned_[i];
         }
 
         //- The given sphere of the smallest key behind sphere i, and the
