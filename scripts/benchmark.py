@@ -477,8 +477,11 @@ def part_table(out, quick, sizes, resolutions, soft_budget, cal):
 # ---- parallel scaling --------------------------------------------------------
 
 SCALING_SIZES = (20000, 200000)
-SCALING_COLUMNS = ("N", "ranks", "steps", "timedSteps", "wallPerStep", "speedUp",
-                   "collisions", "agglomerations", "sameAsSerial")
+SCALING_PHASES = ("gather", "refer", "events", "scatter", "apply", "counters")
+SCALING_COLUMNS = (("N", "ranks", "split", "steps", "timedSteps", "wallPerStep", "speedUp")
+                   + tuple("ms_" + ph for ph in SCALING_PHASES)
+                   + ("collisions", "agglomerations", "sameAsSerial"))
+_PHASES = re.compile(r"^\s*cohesiveHardSphere: ms((?: [a-z]+ \S+)+)\s*$")
 
 
 def run_timed(command, directory, log):
@@ -497,42 +500,78 @@ def run_timed(command, directory, log):
     return stamps
 
 
+def phase_times(log, skip):
+    """Mean milliseconds per step of each phase the debug switch prints
+    (the master's, in a decomposed run), the first ``skip`` steps left out."""
+    steps = []
+    with open(log) as fh:
+        for line in fh:
+            m = _PHASES.match(line)
+            if m:
+                words = m.group(1).split()
+                steps.append(dict(zip(words[::2], map(float, words[1::2]))))
+    steps = steps[skip:]
+    return {ph: sum(st.get(ph, 0.0) for st in steps) / max(1, len(steps))
+            for ph in SCALING_PHASES}
+
+
 def part_scaling(out, quick):
     """Wall time per step of the channel with cohesiveHardSphere on 1 and 2
     processors (decomposePar in two slabs along the channel, mpirun), at
     20000 and 200000 particles; speed-up against the serial run, whose
-    counters the decomposed one must repeat. The particles start at rest:
-    v1912's injection moves a parcel injected with a velocity within the
-    injection, stopping it at a processor patch, so that decomposed and
+    counters the decomposed one must repeat, and each phase's time from the
+    debug switch (the exchanges are 'refer' and 'scatter'). At 20000 also
+    on 4 processors (2 2 1), oversubscribed on this 2-core machine: a
+    correctness row, its time is not a measurement. The particles start at
+    rest: v1912's injection moves a parcel injected with a velocity within
+    the injection, stopping it at a processor patch, so that decomposed and
     serial runs would start apart."""
     rows = []
     for n in SCALING_SIZES[:1] if quick else SCALING_SIZES:
         skip = 5
         steps = skip + max(100, int((6e6 if not quick else 1e6) / n))
         serial = None
-        for ranks in (1, 2):
+        splits = [(1, None), (2, (2, 1, 1))]
+        if n == SCALING_SIZES[0]:
+            splits.append((4, (2, 2, 1)))
+        for ranks, split in splits:
             directory = os.path.join(out, "cases", "scaling", "channel_%d_np%d" % (n, ranks))
             channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
                          velocity="zero")
+            with open(os.path.join(directory, "system", "controlDict"), "a") as fh:
+                fh.write("\nDebugSwitches { cohesiveHardSphere 1; }\n")
+            if split:
+                dictionary = os.path.join(directory, "system", "decomposeParDict")
+                with open(dictionary) as fh:
+                    text = fh.read()
+                text = _sub(r"n\s+\(\$nProcs 1 1\);", "n (%d %d %d);" % split, text,
+                            "decomposeParDict n")
+                with open(dictionary, "w") as fh:
+                    fh.write(text)
             log = os.path.join(directory, "log." + SOLVER)
             if ranks == 1:
                 stamps = run_timed([SOLVER], directory, log)
             else:
                 _run_app("decomposePar", directory)
-                stamps = run_timed(["mpirun", "-np", str(ranks), SOLVER, "-parallel"],
-                                   directory, log)
+                stamps = run_timed(["mpirun", "--oversubscribe", "-np", str(ranks), SOLVER,
+                                    "-parallel"], directory, log)
             wall = (stamps[-1] - stamps[skip]) / (len(stamps) - 1 - skip)
             coll, agg = counts(directory, "cohesiveHardSphere")
-            row = {"N": n, "ranks": ranks, "steps": len(stamps), "timedSteps":
-                   len(stamps) - 1 - skip, "wallPerStep": wall,
+            row = {"N": n, "ranks": ranks,
+                   "split": "" if split is None else "(%d %d %d)" % split,
+                   "steps": len(stamps), "timedSteps": len(stamps) - 1 - skip,
+                   "wallPerStep": wall,
                    "speedUp": 1.0 if serial is None else serial["wallPerStep"] / wall,
                    "collisions": coll, "agglomerations": agg,
                    "sameAsSerial": "" if serial is None else
                    str(coll == serial["collisions"] and agg == serial["agglomerations"])}
+            row.update(("ms_" + ph, t) for ph, t in phase_times(log, skip).items())
             serial = serial or row
             rows.append(row)
             print("scaling: N %6d  ranks %d  %.4f s per step  speed-up %.2f  collisions %d"
-                  "  agglomerations %d" % (n, ranks, wall, row["speedUp"], coll, agg),
+                  "  agglomerations %d  phases [ms] %s" % (
+                      n, ranks, wall, row["speedUp"], coll, agg,
+                      " ".join("%s %.1f" % (ph, row["ms_" + ph]) for ph in SCALING_PHASES)),
                   flush=True)
             shutil.rmtree(directory)
     write_csv(os.path.join(out, "scaling.csv"), rows, columns=SCALING_COLUMNS)

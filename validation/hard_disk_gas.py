@@ -7,6 +7,14 @@ mid-plane: random non-overlapping positions (random sequential placement,
 overlaps checked with the periodic images) and random Maxwellian velocities
 in x-y (zero total momentum, no z velocity), one particle per parcel.
 
+Variants (make_case arguments): ``walls=True`` makes the y-ends (patches
+bottom, top) walls instead of a cyclic pair, still periodic in x, with the
+particles placed a radius (plus min_gap) clear of them; ``dims=3`` makes a
+3-D periodic box of several cells in z as in x and y (patches back and
+front a third cyclic pair instead of empty), spheres placed and moving in
+3-D. The two combine. decompose() / run_case(ranks=...) split a case by
+decomposePar's simple, hierarchical or scotch method.
+
 The parcels are not injected: they are written as the cloud's initial state
 in 0/lagrangian/kinematicCloud/, in the pre-v1706 "positions" format
 "(x y z) -1" (OpenFOAM finds the cell) with every field a CollidingParcel
@@ -66,12 +74,65 @@ class GasError(ValueError):
     """Bad parameters, or a packing that random placement cannot reach."""
 
 
-def box_side(n, diameter, phi):
-    """Side L [m] of the square box in which n disks of ``diameter`` cover area fraction phi."""
+def box_side(n, diameter, phi, dims=2):
+    """Side L [m] of the square box in which n disks of ``diameter`` cover
+    area fraction phi (dims 2), or of the cube in which n spheres fill
+    volume fraction phi (dims 3)."""
+    if dims == 3:
+        return (n * math.pi * diameter ** 3 / 6.0 / phi) ** (1.0 / 3.0)
     return math.sqrt(n * math.pi * diameter ** 2 / 4.0 / phi)
 
 
-def place_disks(n, diameter, lx, ly, rng, min_gap=0.0, max_tries=1000):
+def place_spheres(n, diameter, box, rng, min_gap=0.0, periodic=None, max_tries=1000):
+    """Random sequential placement of n spheres in a box of sides ``box``
+    (2 or 3 of them), periodic along the axes where ``periodic`` (default:
+    all) is true and bounded by walls at 0 and the side along the others.
+
+    Returns an (n, len(box)) array of centres in the box, every pair of
+    which is more than ``diameter + min_gap`` apart (with the periodic
+    images, minimum image, along the periodic axes); along a bounded axis
+    every centre is at least ``diameter / 2 + min_gap`` from both ends.
+    Each sphere gets up to ``max_tries`` uniform candidates; GasError if one
+    finds no room.
+    """
+    box = np.asarray(box, float)
+    k = len(box)
+    periodic = np.ones(k, bool) if periodic is None else np.asarray(periodic, bool)
+    if periodic.shape != (k,):
+        raise GasError("periodic needs one flag per side of the box")
+    clear = 0.5 * diameter + min_gap
+    lo = np.where(periodic, 0.0, clear)
+    hi = np.where(periodic, box, box - clear)
+    if np.any(periodic & (box <= diameter + min_gap)) or np.any(hi <= lo):
+        raise GasError("box %s too small for spheres of %g"
+                       % (" x ".join("%g" % x for x in box), diameter))
+    span = hi - lo
+    dmin2 = (diameter + min_gap) ** 2
+    every = bool(periodic.all())
+    per = box[periodic]
+    placed = np.empty((n, k))
+    for i in range(n):
+        for _ in range(max_tries):
+            c = lo + rng.random(k) * span
+            if i == 0:
+                break
+            dx = placed[:i] - c
+            if every:
+                dx -= box * np.round(dx / box)
+            else:
+                dx[:, periodic] -= per * np.round(dx[:, periodic] / per)
+            if np.min(np.einsum("ij,ij->i", dx, dx)) > dmin2:
+                break
+        else:
+            raise GasError(
+                "no room for sphere %d of %d after %d tries: lower phi or N"
+                % (i + 1, n, max_tries)
+            )
+        placed[i] = c
+    return placed
+
+
+def place_disks(n, diameter, lx, ly, rng, min_gap=0.0, max_tries=1000, periodic=(True, True)):
     """Random sequential placement of n disks in a periodic lx x ly box.
 
     Returns an (n, 2) array of centres in [0, lx) x [0, ly), every pair of
@@ -79,41 +140,24 @@ def place_disks(n, diameter, lx, ly, rng, min_gap=0.0, max_tries=1000):
     ``diameter + min_gap`` apart. Each disk gets up to ``max_tries``
     uniform candidates; GasError if one finds no room (random sequential
     placement jams near phi = 0.547; it is quick up to about phi = 0.35).
+    ``periodic``: (x, y) flags; an axis that is not periodic has walls at
+    its ends (place_spheres).
     """
-    if lx <= diameter + min_gap or ly <= diameter + min_gap:
-        raise GasError("box %g x %g too small for disks of %g" % (lx, ly, diameter))
-    dmin2 = (diameter + min_gap) ** 2
-    box = np.array([lx, ly])
-    placed = np.empty((n, 2))
-    for i in range(n):
-        for _ in range(max_tries):
-            c = rng.random(2) * box
-            if i == 0:
-                break
-            dx = placed[:i] - c
-            dx -= box * np.round(dx / box)
-            if np.min(np.einsum("ij,ij->i", dx, dx)) > dmin2:
-                break
-        else:
-            raise GasError(
-                "no room for disk %d of %d after %d tries: lower phi or N"
-                % (i + 1, n, max_tries)
-            )
-        placed[i] = c
-    return placed
+    return place_spheres(n, diameter, (lx, ly), rng, min_gap=min_gap, periodic=periodic,
+                         max_tries=max_tries)
 
 
-def maxwell_velocities(n, u_scale, rng, exact=True):
-    """Random 2-D Maxwellian velocities, (n, 2), zero mean.
+def maxwell_velocities(n, u_scale, rng, exact=True, dims=2):
+    """Random Maxwellian velocities, (n, dims), zero mean (dims 2: in x-y).
 
     Each component is normal with standard deviation ``u_scale``
     (u_scale^2 = kT/m); the mean is removed. With ``exact`` the result is
-    rescaled so that sum(ux^2 + uy^2) = 2 n u_scale^2 exactly (n >= 2).
+    rescaled so that the sum of |u|^2 is exactly dims n u_scale^2 (n >= 2).
     """
-    u = rng.normal(0.0, u_scale, size=(n, 2))
+    u = rng.normal(0.0, u_scale, size=(n, dims))
     u -= u.mean(axis=0)
     if exact and n > 1 and u_scale > 0:
-        u *= math.sqrt(2.0 * n * u_scale ** 2 / np.sum(u * u))
+        u *= math.sqrt(dims * n * u_scale ** 2 / np.sum(u * u))
     return u
 
 
@@ -235,11 +279,79 @@ def use_cohesive_hard_sphere(directory, cloud_properties, coeffs):
     return use_collision_model(directory, cloud_properties, block)
 
 
+def _patch_block(text, name):
+    """The match of the patch block ``name { ... }`` (no nested braces) in
+    a blockMeshDict or field file text."""
+    m = re.search(r"(?m)^([ \t]*)%s\s*\{[^{}]*\}" % re.escape(name), text)
+    if m is None:
+        raise RuntimeError("no patch block '%s' to rewrite" % name)
+    return m
+
+
+def _patch_faces(block):
+    """The face vertex lists "(a b c d)" of a blockMeshDict patch block."""
+    m = re.search(r"faces\s*\((.*)\)\s*;", block, re.S)
+    if m is None:
+        raise RuntimeError("no faces in the patch block %r" % block)
+    return re.findall(r"\(\s*\d+\s+\d+\s+\d+\s+\d+\s*\)", m.group(1))
+
+
+def _rewrite_mesh(directory, walls, dims, L, cells):
+    """Rewrite system/blockMeshDict and 0.orig/U of a copied template: with
+    ``walls`` the patches bottom and top become walls (noSlip), with dims 3
+    the block gets ``cells`` cells in z and frontAndBack becomes the cyclic
+    pair back (z = 0) and front (z = Lz = L)."""
+    path = os.path.join(directory, "system", "blockMeshDict")
+    with open(path) as fh:
+        text = fh.read()
+    ufile = os.path.join(directory, "0.orig", "U")
+    with open(ufile) as fh:
+        utext = fh.read()
+    if walls:
+        for name in ("bottom", "top"):
+            m = _patch_block(text, name)
+            ind = m.group(1)
+            faces = " ".join(_patch_faces(m.group(0)))
+            text = text[:m.start()] + (
+                "%s%s\n%s{\n%s    type            wall;\n%s    faces           (%s);\n%s}"
+                % (ind, name, ind, ind, ind, faces, ind)) + text[m.end():]
+            m = _patch_block(utext, name)
+            ind = m.group(1)
+            utext = utext[:m.start()] + (
+                "%s%s\n%s{\n%s    type            noSlip;\n%s}"
+                % (ind, name, ind, ind, ind)) + utext[m.end():]
+    if dims == 3:
+        text, count = re.subn(r"\(\s*\$nx\s+\$ny\s+1\s*\)", "($nx $ny %d)" % cells, text)
+        if count != 1:
+            raise RuntimeError("%s: no block of ($nx $ny 1) cells" % path)
+        m = _patch_block(text, "frontAndBack")
+        ind = m.group(1)
+        back, front = _patch_faces(m.group(0))
+        pair = []
+        for name, other, face, sign in (("back", "front", back, ""), ("front", "back", front, "-")):
+            pair.append(
+                "%s%s\n%s{\n%s    type            cyclic;\n%s    neighbourPatch  %s;\n"
+                "%s    transform       translational;\n%s    separationVector (0 0 %s);\n"
+                "%s    faces           (%s);\n%s}"
+                % (ind, name, ind, ind, ind, other, ind, ind,
+                   _num(L) if not sign else _num(-L), ind, face, ind))
+        text = text[:m.start()] + "\n".join(pair) + text[m.end():]
+        m = _patch_block(utext, "frontAndBack")
+        ind = m.group(1)
+        utext = utext[:m.start()] + "\n".join(
+            "%s%s\n%s{\n%s    type            cyclic;\n%s}" % (ind, name, ind, ind, ind)
+            for name in ("back", "front")) + utext[m.end():]
+    with open(path, "w") as fh:
+        fh.write(text)
+    with open(ufile, "w") as fh:
+        fh.write(utext)
+
+
 def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
               u_scale=0.05, seed=0, end_time=None, delta_t=None,
               write_interval=None, cells=None, omega_scale=0.0, min_gap=0.0,
               exact_temperature=True, overwrite=False, template=TEMPLATE,
-              coeffs=None):
+              coeffs=None, walls=False, dims=2):
     """Copy the hard-disk gas template to ``directory`` and write its initial gas.
 
     Parameters (SI units):
@@ -261,28 +373,38 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
     - coeffs: the cohesiveHardSphereCoeffs (a mapping, as
       cohesive_collide.PAPER_COEFFS) to collide with collisionModel
       cohesiveHardSphere; None keeps collisionModel none.
+    - walls: the y-ends (patches bottom at y = 0, top at y = L) are walls
+      instead of a cyclic pair (the box stays periodic in x, and in z with
+      dims 3); the centres are then at least d/2 + min_gap from both walls,
+      and periodic images are checked along x (and z) only;
+    - dims: 2 (the template's one-cell-thick box, disks in its mid-plane,
+      phi an area fraction) or 3 (a cube of side L, cyclic in z too with
+      ``cells`` cells in z, spheres placed and moving in 3-D, phi the volume
+      fraction n pi d^3 / 6 / L^3; omega_scale spins about all three axes).
 
     Writes 0/U (from 0.orig), 0/lagrangian/kinematicCloud/ (write_cloud)
     and sets the box and the times in system/blockMeshDict and
     system/controlDict; the mesh is not made (run_case does that). Returns a
-    dict: directory, n, diameter, density, phi, L, Lz, cells, deltaT,
-    endTime, writeInterval (steps), positions (n, 3), U (n, 3), omega
-    (n, 3), mass (of one particle), seed.
+    dict: directory, n, diameter, density, phi, L, Lz (L with dims 3),
+    cells, deltaT, endTime, writeInterval (steps), positions (n, 3), U
+    (n, 3), omega (n, 3), mass (of one particle), seed, dims, walls.
     """
     if n < 1 or diameter <= 0 or density <= 0 or not 0 < phi < 0.9:
         raise GasError("need n >= 1, diameter > 0, density > 0, 0 < phi < 0.9")
     if u_scale < 0 or omega_scale < 0:
         raise GasError("u_scale and omega_scale must be >= 0")
+    if dims not in (2, 3):
+        raise GasError("dims must be 2 or 3, not %r" % (dims,))
     if os.path.exists(directory):
         if not overwrite:
             raise GasError("%s exists (overwrite=True replaces it)" % directory)
         shutil.rmtree(directory)
     shutil.copytree(template, directory)
 
-    L = box_side(n, diameter, phi)
+    L = box_side(n, diameter, phi, dims)
     if cells is None:
         cells = max(3, int(L // (2.5 * diameter)))
-    lz = L / cells
+    lz = L / cells if dims == 2 else L
     if delta_t is None:
         if u_scale == 0:
             raise GasError("give delta_t when u_scale = 0")
@@ -294,20 +416,29 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
         write_interval = max(1, steps // 4)
 
     rng = np.random.default_rng(seed)
-    xy = place_disks(n, diameter, L, L, rng, min_gap=min_gap)
-    uv = maxwell_velocities(n, u_scale, rng, exact=exact_temperature)
-    positions = np.column_stack([xy, np.full(n, 0.5 * lz)])
-    U = np.column_stack([uv, np.zeros(n)])
+    periodic = [True, not walls] + ([True] if dims == 3 else [])
+    x = place_spheres(n, diameter, [L] * dims, rng, min_gap=min_gap, periodic=periodic)
+    u = maxwell_velocities(n, u_scale, rng, exact=exact_temperature, dims=dims)
+    if dims == 2:
+        positions = np.column_stack([x, np.full(n, 0.5 * lz)])
+        U = np.column_stack([u, np.zeros(n)])
+    else:
+        positions, U = x, u
     mass = density * math.pi * diameter ** 3 / 6.0
     omega = np.zeros((n, 3))
     if omega_scale > 0:
-        omega[:, 2] = rng.normal(0.0, omega_scale, size=n)
+        if dims == 2:
+            omega[:, 2] = rng.normal(0.0, omega_scale, size=n)
+        else:
+            omega = rng.normal(0.0, omega_scale, size=(n, 3))
     angular_momentum = 0.1 * mass * diameter ** 2 * omega
 
     _set_entries(os.path.join(directory, "system", "blockMeshDict"), {
         "Lx": _num(L), "Ly": _num(L), "Lz": _num(lz),
         "nx": str(cells), "ny": str(cells), "mLx": _num(-L), "mLy": _num(-L),
     })
+    if walls or dims == 3:
+        _rewrite_mesh(directory, walls, dims, L, cells)
     _set_entries(os.path.join(directory, "system", "controlDict"), {
         "endTime": _num(end_time), "deltaT": _num(delta_t),
         "writeInterval": str(int(write_interval)),
@@ -334,16 +465,58 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
         "phi": phi, "L": L, "Lz": lz, "cells": cells, "deltaT": delta_t,
         "endTime": end_time, "writeInterval": int(write_interval),
         "positions": positions, "U": U, "omega": omega, "mass": mass, "seed": seed,
+        "dims": dims, "walls": bool(walls),
     }
 
 
-def decompose(directory, ranks):
-    """Split the case in ``ranks`` slabs across x (decomposePar, simple), the
-    initial cloud with it."""
+METHODS = ("simple", "hierarchical", "scotch", "manual")
+
+
+def cell_indices(gas):
+    """(i, j, k) block indices of the cells of a make_case mesh, (nCells, 3),
+    in blockMesh's order (i fastest): cell c is at i = c % nx, ..."""
+    nz = gas["cells"] if gas.get("dims", 2) == 3 else 1
+    c = gas["cells"]
+    k, j, i = np.meshgrid(np.arange(nz), np.arange(c), np.arange(c), indexing="ij")
+    return np.column_stack([i.ravel(), j.ravel(), k.ravel()])
+
+
+def decompose(directory, ranks, method="simple", n=None, cell_ranks=None):
+    """Split the case in ``ranks`` subdomains by decomposePar, the initial
+    cloud with it: ``method`` simple (n = (a b c) subdomains along x, y, z,
+    default (ranks 1 1): slabs across x), hierarchical (n likewise, order
+    xyz), scotch (n unused; needs an OpenFOAM built with scotch: Debian's
+    libscotchDecomp is a stub that stops decomposePar) or manual
+    (``cell_ranks``, the rank of every cell in the mesh's order, written to
+    constant/cellDecomposition)."""
+    if method not in METHODS:
+        raise GasError("method must be one of %s, not %r" % (", ".join(METHODS), method))
+    lines = ["numberOfSubdomains %d;" % ranks, "method %s;" % method]
+    if method in ("simple", "hierarchical"):
+        n = (ranks, 1, 1) if n is None else tuple(int(k) for k in n)
+        if len(n) != 3 or min(n) < 1 or n[0] * n[1] * n[2] != ranks:
+            raise GasError("n = %s does not split the case in %d" % (n, ranks))
+        lines += ["coeffs", "{", "    n (%d %d %d);" % n]
+        if method == "hierarchical":
+            lines.append("    order xyz;")
+        lines.append("}")
+    elif method == "manual":
+        if cell_ranks is None:
+            raise GasError("method manual needs cell_ranks")
+        cell_ranks = np.asarray(cell_ranks, int)
+        if cell_ranks.min() < 0 or cell_ranks.max() >= ranks \
+                or len(np.unique(cell_ranks)) != ranks:
+            raise GasError("cell_ranks must use every rank 0..%d" % (ranks - 1))
+        loc = "constant"
+        with open(os.path.join(directory, loc, "cellDecomposition"), "w") as fh:
+            fh.write(_BANNER % ("labelList", loc, "cellDecomposition"))
+            fh.write("%d\n(\n%s\n)\n" % (len(cell_ranks),
+                                           "\n".join(str(r) for r in cell_ranks)))
+            fh.write(_FOOT)
+        lines += ["coeffs", "{", '    dataFile "cellDecomposition";', "}"]
     with open(os.path.join(directory, "system", "decomposeParDict"), "w") as fh:
         fh.write(_BANNER % ("dictionary", "system", "decomposeParDict"))
-        fh.write("numberOfSubdomains %d;\nmethod simple;\n"
-                 "coeffs\n{\n    n (%d 1 1);\n}\n" % (ranks, ranks))
+        fh.write("\n".join(lines) + "\n")
         fh.write(_FOOT)
     _run(directory, ["decomposePar", "-force"], "decomposePar")
     # decomposePar writes the processors' clouds as barycentric coordinates
@@ -365,9 +538,17 @@ def _run(directory, command, name, timeout=600):
         raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (name, rc, directory, tail))
 
 
-def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, ranks=1):
+def mpirun(ranks):
+    """The mpirun command line for ``ranks`` processes (oversubscribing a
+    machine of fewer cores is allowed)."""
+    return ["mpirun", "--oversubscribe", "-np", str(ranks)]
+
+
+def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, ranks=1,
+             method="simple", n=None, cell_ranks=None):
     """Run blockMesh and the solver in ``directory``, logs in log.<application>;
-    with ranks > 1 decomposed (decompose), by mpirun, then reconstructPar.
+    with ranks > 1 decomposed (decompose, by ``method``, ``n`` or
+    ``cell_ranks``), by mpirun --oversubscribe -np ranks, then reconstructPar.
 
     Needs the OpenFOAM environment (source scripts/env.sh). Raises
     RuntimeError, with the log's tail, when an application fails.
@@ -376,8 +557,8 @@ def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, r
     if ranks == 1:
         _run(directory, [solver], solver, timeout)
         return
-    decompose(directory, ranks)
-    _run(directory, ["mpirun", "-np", str(ranks), solver, "-parallel"], solver, timeout)
+    decompose(directory, ranks, method, n, cell_ranks)
+    _run(directory, mpirun(ranks) + [solver, "-parallel"], solver, timeout)
     _run(directory, ["reconstructPar"], "reconstructPar", timeout)
 
 
@@ -396,6 +577,8 @@ def main(argv=None):
     p.add_argument("--delta-t", type=float, default=None)
     p.add_argument("--write-interval", type=int, default=None, help="in time steps")
     p.add_argument("--cells", type=int, default=None, help="cells per side")
+    p.add_argument("--walls", action="store_true", help="walls at the y-ends")
+    p.add_argument("--dims", type=int, default=2, choices=(2, 3))
     p.add_argument("--overwrite", action="store_true")
     p.add_argument("--run", action="store_true", help="run blockMesh and the solver")
     a = p.parse_args(argv)
@@ -403,13 +586,14 @@ def main(argv=None):
         gas = make_case(a.directory, n=a.n, diameter=a.diameter, density=a.density,
                         phi=a.phi, u_scale=a.u_scale, seed=a.seed, end_time=a.end_time,
                         delta_t=a.delta_t, write_interval=a.write_interval,
-                        cells=a.cells, overwrite=a.overwrite)
+                        cells=a.cells, overwrite=a.overwrite, walls=a.walls,
+                        dims=a.dims)
     except GasError as err:
         print("hard_disk_gas.py: error: %s" % err, file=sys.stderr)
         return 2
-    print("%s: N = %d, L = %.6g m, %d x %d cells, deltaT = %.6g s, endTime = %.6g s"
-          % (gas["directory"], gas["n"], gas["L"], gas["cells"], gas["cells"],
-             gas["deltaT"], gas["endTime"]))
+    print("%s: N = %d, L = %.6g m, %s cells, deltaT = %.6g s, endTime = %.6g s"
+          % (gas["directory"], gas["n"], gas["L"],
+             " x ".join([str(gas["cells"])] * gas["dims"]), gas["deltaT"], gas["endTime"]))
     if a.run:
         run_case(a.directory)
     return 0

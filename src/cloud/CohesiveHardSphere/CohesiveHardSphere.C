@@ -619,6 +619,7 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
         o.clear();
     }
 
+    mergedKeys_.clear();
     const label nGiven = input_.xEnd.size();
     for (label i = 0; i < nGiven; ++i)
     {
@@ -629,6 +630,7 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
         if (!step.alive(i))
         {
             o.removed.append(local);
+            mergedKeys_.append(step.key(i));
         }
         else if (step.changed(i))
         {
@@ -717,7 +719,6 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
     // the cloud's own injection, moved parcels keep their old cells until
     // the cloud rebuilds it); parcels that leave for another processor
     // make a decomposed run rebuild it
-    removedKeys_.clear();
     for (const label i : o.removed)
     {
         parcelType& p = *parcels_[i];
@@ -725,7 +726,6 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
         const label k = cellParcels.find(&p);
         cellParcels[k] = cellParcels.last();
         cellParcels.remove();
-        removedKeys_.append(keysBefore_[i]);
         injector_.remove(p);
     }
 
@@ -796,74 +796,96 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
         return;
     }
 
-    // Which particles: the keys before and after, on every processor
+    // Which particles: those before, less those the step merged, and those
+    // injected, against those after, over all processors
     const label nProcs = Pstream::nProcs();
     const label proci = Pstream::myProcNo();
-    List<List<labelPair>> before(nProcs), removed(nProcs), injected(nProcs);
-    List<List<labelPair>> after(nProcs);
+    List<List<labelPair>> before(nProcs), injected(nProcs), after(nProcs);
     before[proci] = keysBefore_;
-    removed[proci] = removedKeys_;
     injected[proci] = injectedKeys_;
     for (const parcelType& p : cloud)
     {
         after[proci].append(labelPair(p.origProc(), p.origId()));
     }
-    for (List<List<labelPair>>* keys : {&before, &removed, &injected, &after})
+    for (List<List<labelPair>>* keys : {&before, &injected, &after})
     {
         Pstream::gatherList(*keys);
     }
 
-    OStringStream missing;
-    OStringStream duplicated;
+    const Time& time = cloud.db().time();
+    OStringStream msg;
+    msg << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
+        << ": the books of step " << time.timeIndex() << " (time "
+        << time.timeName() << ") do not hold: " << nBefore
+        << " parcels before, " << agglomerations << " agglomerations, "
+        << nAfter << " parcels after (expected " << nBefore - agglomerations
+        << "); mass " << massBefore << " kg before, " << massAfter
+        << " kg after.";
     if (Pstream::master())
     {
         typedef HashTable<label, labelPair, labelPair::Hash<>> keyCount;
         keyCount expected;
         keyCount found;
-        HashTable<label, labelPair, labelPair::Hash<>> where;
+        keyCount from;
         forAll(before, i)
         {
-            for (const labelPair& k : before[i]) { ++expected(k); where.set(k, i); }
-            for (const labelPair& k : removed[i]) { --expected(k); }
-            for (const labelPair& k : injected[i]) { ++expected(k); where.set(k, i); }
-            for (const labelPair& k : after[i]) { ++found(k); }
-        }
-        forAllConstIters(expected, iter)
-        {
-            const label n = found.lookup(iter.key(), 0);
-            if (n < iter.val())
+            for (const labelPair& k : before[i])
             {
-                missing<< ' ' << iter.key() << " (processor "
-                    << where[iter.key()] << ')';
+                ++expected(k);
+                from.set(k, i);
+            }
+            for (const labelPair& k : injected[i])
+            {
+                ++expected(k);
+                from.set(k, i);
+            }
+            for (const labelPair& k : after[i])
+            {
+                ++found(k);
             }
         }
+        for (const labelPair& k : mergedKeys_)
+        {
+            --expected(k);
+        }
+
+        msg << nl << "Parcels per processor, before -> after:";
+        forAll(before, i)
+        {
+            msg << ' ' << before[i].size() << " -> " << after[i].size();
+        }
+        msg << nl << "Particles (origProc origId) missing, with the processor"
+            << " that held them:";
+        forAllConstIters(expected, iter)
+        {
+            if (found.lookup(iter.key(), 0) < iter.val())
+            {
+                msg << ' ' << iter.key() << " on " << from[iter.key()];
+            }
+        }
+        msg << nl << "Particles present more often than the step leaves"
+            << " them (merged, or duplicated), on processors:";
         forAllConstIters(found, iter)
         {
             if (iter.val() > expected.lookup(iter.key(), 0))
             {
-                duplicated<< ' ' << iter.key() << " x" << iter.val();
+                msg << ' ' << iter.key() << " on";
+                forAll(after, i)
+                {
+                    if (after[i].found(iter.key()))
+                    {
+                        msg << ' ' << i;
+                    }
+                }
             }
         }
     }
 
-    const Time& time = cloud.db().time();
+    // Every processor stops with the master's account
+    string message(msg.str());
+    Pstream::scatter(message);
     FatalErrorInFunction
-        << "collisionModel cohesiveHardSphere of cloud " << cloud.name()
-        << ": the books of step " << time.timeIndex() << " (time "
-        << time.timeName() << ") do not hold: " << nBefore
-        << " parcels before, " << agglomerations << " agglomerations, "
-        << nAfter << " parcels after (expected "
-        << nBefore - agglomerations << "); mass " << massBefore
-        << " kg before, " << massAfter << " kg after." << nl
-        << "Parcels per processor, before -> after:";
-    forAll(before, i)
-    {
-        FatalError<< ' ' << before[i].size() << " -> " << after[i].size();
-    }
-    FatalError
-        << nl << "Particles (origProc origId) missing:" << missing.str().c_str()
-        << nl << "Particles duplicated:" << duplicated.str().c_str()
-        << nl << exit(FatalError);
+        << message.c_str() << nl << exit(FatalError);
 }
 
 
@@ -952,7 +974,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
     step_(new stepCollisions(law_, *wallSource_)),
     outcomes_(Pstream::nProcs()),
-    removedKeys_(),
+    mergedKeys_(),
     injectedKeys_(),
     collisions_(0),
     bounces_(0),

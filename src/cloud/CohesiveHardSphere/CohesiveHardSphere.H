@@ -228,8 +228,9 @@ private:
         //- What the step does to each processor's particles
         List<stepOutcome> outcomes_;
 
-        //- Keys of the parcels removed and injected in the step
-        DynamicList<labelPair> removedKeys_;
+        //- Keys of the given spheres the step merged (master), and of the
+        //  parcels this processor injected
+        DynamicList<labelPair> mergedKeys_;
         DynamicList<labelPair> injectedKeys_;
 
         //- Cumulative counts

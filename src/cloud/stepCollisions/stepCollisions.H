@@ -375,6 +375,12 @@ public:
         //  shift of its frame in i's frame
         image origin(const label i) const;
 
+        //- Key of sphere i
+        const labelPair& key(const label i) const
+        {
+            return key_[i];
+        }
+
         const counts& stepCounts() const
         {
             return counts_;
