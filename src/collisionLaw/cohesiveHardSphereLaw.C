@@ -282,4 +282,35 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
 }
 
 
+Foam::scalar Foam::cohesiveHardSphereLaw::criticalSpeed
+(
+    const scalar mEff,
+    const scalar rEff
+) const
+{
+    // Eq. 20 captures while Jn,c > m* e n.G0: bisect on log n.G0
+    auto captured = [&](const scalar nG0)
+    {
+        return cohesion_->Jnc(mEff, rEff, nG0).Jnc > mEff*e_*nG0;
+    };
+
+    scalar lo = 1e-12;
+    scalar hi = 1e6;
+    if (!captured(lo))
+    {
+        return 0;
+    }
+    if (captured(hi))
+    {
+        return hi;
+    }
+    for (label i = 0; i < 200 && hi > (1 + 1e-12)*lo; ++i)
+    {
+        const scalar mid = sqrt(lo*hi);
+        (captured(mid) ? lo : hi) = mid;
+    }
+    return sqrt(lo*hi);
+}
+
+
 // ************************************************************************* //

@@ -279,6 +279,11 @@ public:
 
             //- The whole collision of an approaching pair in contact
             outcome collide(const sphere& p1, const sphere& p2) const;
+
+            //- Normal approach speed below which Eq. 20 captures a pair of
+            //  effective mass mEff and radius rEff [m/s] (0 without
+            //  cohesion; Jn,c/n.G0 falls with n.G0 for every law)
+            scalar criticalSpeed(const scalar mEff, const scalar rEff) const;
 };
 
 

@@ -987,7 +987,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
         fileName(owner.name())/typeName,
         "collisions",
         this->coeffDict()
-    )
+    ),
+    scene_(owner, law_)
 {
     checkCase();
 
@@ -1037,7 +1038,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     mover_(const_cast<CloudType&>(cm.owner())),
     injector_(const_cast<CloudType&>(cm.owner()), mover_),
     periods_(cm.periods_),
-    file_(cm.file_)
+    file_(cm.file_),
+    scene_(cm.owner(), law_)
 {
     NotImplemented;
 }
@@ -1124,8 +1126,23 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
         reduce(*count, sumOp<label>());
     }
 
+    reduce(counts.approachSpeed, sumOp<scalar>());
+
     checkBooks(nBefore, massBefore, counts.agglomerations);
     writeCounts(counts);
+
+    scene_.step(counts, nBefore, dt);
+    const Time& time = cloud.db().time();
+    const bool atEnd =
+        time.value() > time.endTime().value() - 0.5*time.deltaTValue();
+    if (this->writeTime() || atEnd)
+    {
+        scene_.write
+        (
+            Pstream::master() ? file_.file().name().path()/"scene" : fileName(),
+            atEnd
+        );
+    }
     timer.lap("counters");
 }
 

@@ -95,6 +95,7 @@ SourceFiles
 #include "periodicTranslations.H"
 #include "AgglomerateInjector.H"
 #include "ParcelMover.H"
+#include "SceneReport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -242,6 +243,10 @@ private:
 
         //- postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat
         functionObjects::writeFile file_;
+
+        //- What the scene needs of its models (log, and a scene file beside
+        //  collisions.dat)
+        SceneReport<CloudType> scene_;
 
 
     // Private Member Functions

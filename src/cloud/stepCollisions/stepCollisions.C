@@ -284,6 +284,8 @@ void Foam::stepCollisions::collidePair(const event& ev)
     const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
 
     ++counts_.collisions;
+    counts_.approachSpeed +=
+        max((p1.U - p2.U) & cohesiveHardSphereLaw::normal(p1, p2), scalar(0));
     counts_.repeats += result.repeats;
 
     if (result.agglomerated)

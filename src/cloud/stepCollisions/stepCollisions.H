@@ -128,6 +128,9 @@ public:
 
             //- Contacts skipped because a sphere reached the cap
             label capped = 0;
+
+            //- Sum of the collisions' normal approach speeds n.G0 [m/s]
+            scalar approachSpeed = 0;
         };
 
 

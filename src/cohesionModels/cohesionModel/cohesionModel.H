@@ -114,6 +114,13 @@ public:
             const scalar rEff,
             const scalar nG0
         ) const = 0;
+
+        //- Tabor parameter of the adhesion of a pair of effective radius
+        //  rEff [m]; negative for a law without a surface-force adhesion
+        virtual scalar taborParameter(const scalar rEff) const
+        {
+            return -1;
+        }
 };
 
 

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "hamakerContact.H"
+#include "mathematicalConstants.H"
 #include "coeffReaders.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -67,6 +68,17 @@ Foam::cohesionModel::impulse Foam::cohesionModels::hamakerContact::Jnc
     const scalar F = A_*rEff/(6*sqr(Dc_));
 
     return impulse{tc*F, tc};
+}
+
+
+Foam::scalar Foam::cohesionModels::hamakerContact::taborParameter
+(
+    const scalar rEff
+) const
+{
+    const scalar w = A_/(12*constant::mathematical::pi*sqr(Dc_));
+
+    return cbrt(rEff*sqr(w)/(sqr(EEff())*pow3(Dc_)));
 }
 
 

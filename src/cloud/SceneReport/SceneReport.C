@@ -1,0 +1,393 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "SceneReport.H"
+#include "gaussGrad.H"
+#include "linear.H"
+#include "OFstream.H"
+#include "Switch.H"
+#include "OStringStream.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::say
+(
+    const char* what,
+    const scalar value,
+    const char* unit,
+    const std::string& verdict
+)
+{
+    // Four digits: the log reads as a table, the file keeps them all
+    OStringStream number;
+    number.precision(4);
+    number<< value;
+    Info<< "    cohesiveHardSphere scene: " << what << ' '
+        << number.str().c_str() << ' ' << unit << ": " << verdict.c_str()
+        << endl;
+}
+
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
+{
+    using constant::mathematical::pi;
+
+    const fvMesh& mesh = cloud_.mesh();
+
+    scalar n = 0;
+    scalar sumD = 0;
+    scalar volume = 0;
+    scalar area = 0;
+    scalar mass = 0;
+    for (const parcelType& p : cloud_)
+    {
+        const scalar d = p.d();
+        n += p.nParticle();
+        sumD += p.nParticle()*d;
+        volume += p.nParticle()*pi/6*pow3(d);
+        area += p.nParticle()*pi/4*sqr(d);
+        mass += p.nParticle()*p.mass();
+    }
+    for (scalar* s : {&n, &sumD, &volume, &area, &mass})
+    {
+        reduce(*s, sumOp<scalar>());
+    }
+    const scalar d = sumD/n;
+    const scalar rhoP = mass/volume;
+
+    const scalar V = gSum(mesh.V());
+    const scalar rhoF = gSum(cloud_.rho().primitiveField()*mesh.V())/V;
+    const scalar mu = gSum(cloud_.mu().primitiveField()*mesh.V())/V;
+
+    // A 2-D mesh is one cell deep in its empty direction
+    scalar depth = -1;
+    forAll(mesh.solutionD(), dir)
+    {
+        if (mesh.solutionD()[dir] < 0)
+        {
+            depth = mesh.bounds().span()[dir];
+        }
+    }
+
+    const scalar phi = volume/V;
+    const scalar loading = mass/(rhoF*V);
+    const scalar tauP = rhoP*sqr(d)/(18*mu);
+    // Gauss linear whatever the case's schemes, which may name none
+    const scalar shear = gMax
+    (
+        sqrt(2.0)*mag
+        (
+            symm(fv::gaussGrad<vector>::gradf(linearInterpolate(cloud_.U()), "gradU"))
+        )().primitiveField()
+    );
+
+    mEff_ = 0.5*mass/n;
+    rEff_ = 0.25*d;
+    const scalar vCrit = law_.criticalSpeed(mEff_, rEff_);
+    const scalar tabor = law_.cohesion().taborParameter(rEff_);
+
+    const dictionary& cp = cloud_.constProps().dict();
+    EEff_ = 0;
+    if (cp.found("youngsModulus") && cp.found("poissonsRatio"))
+    {
+        EEff_ =
+            cp.get<scalar>("youngsModulus")
+           /(2*(1 - sqr(cp.get<scalar>("poissonsRatio"))));
+    }
+
+    const bool coupled = cloud_.solution().coupled();
+
+    scene_.clear();
+    scene_.add("particles", n);
+    scene_.add("meanDiameter", d);
+    scene_.add("particleDensity", rhoP);
+    scene_.add("fluidDensity", rhoF);
+    scene_.add("fluidViscosity", mu);
+    scene_.add("meshVolume", V);
+    scene_.add("meshDepth", depth);
+    scene_.add("volumeFraction", phi);
+    scene_.add("massLoading", loading);
+    scene_.add("coupled", Switch(coupled));
+    scene_.add("relaxationTime", tauP);
+    scene_.add("maxShearRate", shear);
+    scene_.add("stokesNumber", tauP*shear);
+    scene_.add("deltaTOverRelaxationTime", deltaT/tauP);
+    scene_.add("criticalSpeed", vCrit);
+    scene_.add("shearApproachSpeed", shear*d);
+    scene_.add("taborParameter", tabor);
+
+    Info<< "    cohesiveHardSphere scene: " << n << " particles of mean"
+        << " diameter " << d << " m and density " << rhoP << " kg/m3 in "
+        << (depth > 0 ? "a 2-D mesh" : "a 3-D mesh") << " of " << V << " m3";
+    if (depth > 0)
+    {
+        Info<< " (" << depth << " m deep)";
+    }
+    Info<< ", fluid " << rhoF << " kg/m3, " << mu << " Pa s" << endl;
+
+    say
+    (
+        "volume fraction", phi, "",
+        phi < 1e-6 ? "collisions and coupling negligible (Elghobashi)"
+      : phi < 1e-3 ? "collisions rare, two-way coupling matters (Elghobashi)"
+      : "collisions matter: four-way coupling (Elghobashi)"
+    );
+    if (depth > 0)
+    {
+        say
+        (
+            "area fraction in the plane", area*depth/V, "",
+            "the spheres of a 2-D mesh collide in its mid-plane"
+        );
+        say
+        (
+            "mass loading over one diameter", mass*depth/(rhoF*V*d), "",
+            "the loading a slab of fluid one particle deep would carry"
+        );
+    }
+    say
+    (
+        "mass loading", loading, "",
+        loading <= maxOneWayLoading
+      ? "one-way coupling holds"
+      : coupled ? "two-way coupling needed, and on"
+      : "two-way coupling needed (this cloud is one-way)"
+    );
+    say
+    (
+        "Stokes number on the largest shear", tauP*shear, "",
+        shear == 0 ? "no shear in the flow"
+      : tauP*shear < 0.1 ? "the particles follow the flow"
+      : tauP*shear < 10 ? "the particles lag the flow"
+      : "the particles cross the flow ballistically"
+    );
+    say
+    (
+        "deltaT/relaxation time", deltaT/tauP, "",
+        deltaT/tauP <= maxStepOverRelaxation
+      ? "straight paths within a step hold"
+      : "the paths bend within a step: reduce deltaT"
+    );
+    say
+    (
+        "critical sticking speed", vCrit, "m/s",
+        shear == 0 ? "no shear in the flow to compare with"
+      : vCrit > shear*d
+      ? "above the shear's approach speed: shear-driven pairs stick"
+      : "below the shear's approach speed: shear-driven pairs bounce"
+    );
+    if (tabor >= 0)
+    {
+        say
+        (
+            "Tabor parameter", tabor, "",
+            tabor < 0.1 ? "rigid (DMT) adhesion holds"
+          : tabor <= maxTabor ? "between DMT and JKR (Maugis)"
+          : "adhesion deforms the contact (JKR)"
+        );
+    }
+
+    if (!coupled && loading > maxOneWayLoading)
+    {
+        WarningInFunction
+            << "One-way coupling at a mass loading of " << loading
+            << " (above " << maxOneWayLoading << "): the particles would slow"
+            << " the flow. Run two-way coupled (DPMFoam, coupled true)."
+            << endl;
+    }
+    if (deltaT/tauP > maxStepOverRelaxation)
+    {
+        WarningInFunction
+            << "deltaT is " << deltaT/tauP << " particle relaxation times"
+            << " (above " << maxStepOverRelaxation << "): the straight paths"
+            << " the collisions are found on are first order in it."
+            << " Reduce deltaT." << endl;
+    }
+    if (tabor > maxTabor)
+    {
+        WarningInFunction
+            << "Tabor parameter " << tabor << " (above " << maxTabor
+            << "): the contact deforms under adhesion, outside the range of"
+            << " the rigid (DMT) adhesion of cohesion "
+            << law_.cohesion().type() << '.' << endl;
+    }
+}
+
+
+template<class CloudType>
+Foam::dictionary Foam::SceneReport<CloudType>::measured() const
+{
+    dictionary dict;
+    dict.add("steps", steps_);
+    dict.add("collisions", collisions_);
+    dict.add("agglomerations", agglomerations_);
+    dict.add("cappedContacts", capped_);
+
+    const scalar perParticleStep =
+        particleSteps_ > 0 ? 2*collisions_/particleSteps_ : 0;
+    dict.add("collisionsPerParticleStep", perParticleStep);
+
+    // Times are -1 while not measured
+    scalar freeTime = -1;
+    scalar approach = 0;
+    scalar contactTime = -1;
+    if (collisions_)
+    {
+        freeTime = particleTime_/(2*collisions_);
+        approach = approachSpeed_/collisions_;
+        if (EEff_ > 0 && approach > 0)
+        {
+            contactTime =
+                2.87*pow(sqr(mEff_)/(sqr(EEff_)*rEff_*approach), 0.2);
+        }
+    }
+    dict.add("meanFreeTime", freeTime);
+    dict.add("meanApproachSpeed", approach);
+    dict.add("contactTime", contactTime);
+    dict.add
+    (
+        "contactOverFreeTime",
+        contactTime > 0 ? contactTime/freeTime : scalar(-1)
+    );
+    return dict;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::SceneReport<CloudType>::SceneReport
+(
+    const CloudType& cloud,
+    const cohesiveHardSphereLaw& law
+)
+:
+    cloud_(cloud),
+    law_(law),
+    scene_(),
+    mEff_(0),
+    rEff_(0),
+    EEff_(0),
+    steps_(0),
+    particleSteps_(0),
+    particleTime_(0),
+    collisions_(0),
+    agglomerations_(0),
+    capped_(0),
+    approachSpeed_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::step
+(
+    const stepCollisions::counts& counts,
+    const label nParcels,
+    const scalar deltaT
+)
+{
+    if (scene_.empty() && nParcels > 0)
+    {
+        describe(deltaT);
+    }
+
+    ++steps_;
+    particleSteps_ += nParcels;
+    particleTime_ += nParcels*deltaT;
+    collisions_ += counts.collisions;
+    agglomerations_ += counts.agglomerations;
+    capped_ += counts.capped;
+    approachSpeed_ += counts.approachSpeed;
+}
+
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::write
+(
+    const fileName& file,
+    const bool atEnd
+) const
+{
+    if (scene_.empty())
+    {
+        return;
+    }
+
+    const dictionary m(measured());
+    const scalar perStep = m.get<scalar>("collisionsPerParticleStep");
+    const scalar ratio = m.get<scalar>("contactOverFreeTime");
+
+    Info<< "    cohesiveHardSphere scene, measured over " << steps_
+        << " steps: " << collisions_ << " collisions, "
+        << agglomerations_ << " agglomerations" << endl;
+    say
+    (
+        "collisions per particle per step", perStep, "",
+        capped_ ? "capped contacts: inelastic collapse"
+      : perStep < 1 ? "no collapse" : "many per step: dense or collapsing"
+    );
+    say
+    (
+        "mean free time", m.get<scalar>("meanFreeTime"), "s",
+        "time between a particle's collisions (-1: none yet)"
+    );
+    say
+    (
+        "mean normal approach speed", m.get<scalar>("meanApproachSpeed"),
+        "m/s", "of the collisions"
+    );
+    say
+    (
+        "Hertz contact time over mean free time", ratio, "",
+        ratio < 0 ? "not measured (no collision, or no youngsModulus)"
+      : ratio <= maxContactOverFreeTime
+      ? "binary, instantaneous collisions: the hard sphere holds"
+      : "contacts overlap in time: a soft sphere (pairCollision) is needed"
+    );
+
+    if (atEnd)
+    {
+        if (ratio > maxContactOverFreeTime)
+        {
+            WarningInFunction
+                << "The Hertz contact time is " << ratio << " of the mean"
+                << " free time (above " << maxContactOverFreeTime << "):"
+                << " contacts overlap in time, and the hard sphere's binary,"
+                << " instantaneous collisions do not describe them." << endl;
+        }
+        if (capped_)
+        {
+            WarningInFunction
+                << capped_ << " contacts were skipped at the cap of "
+                << stepCollisions::maxCollisionsPerSphere << " collisions"
+                << " per particle and step: an inelastic collapse." << endl;
+        }
+    }
+
+    if (Pstream::master())
+    {
+        OFstream os(file);
+        IOobject::writeBanner(os)
+            << "// cohesiveHardSphere: what the scene needs of its models"
+            << nl << nl;
+        os.beginBlock("scene");
+        scene_.write(os, false);
+        os.endBlock();
+        os.beginBlock("measured");
+        m.write(os, false);
+        os.endBlock();
+    }
+}
+
+
+// ************************************************************************* //

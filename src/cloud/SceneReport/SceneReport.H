@@ -1,0 +1,166 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::SceneReport
+
+Description
+    What a run's scene needs of its models, said in the log and written to
+    postProcessing/<cloud>/cohesiveHardSphere/<startTime>/scene: the
+    numbers that decide the coupling, the collision model and the adhesion
+    theory, each with the choice it decides, and a warning where the run's
+    choice is outside it.
+
+    At the first step with particles (from the cloud and the flow):
+    - volume fraction (a 2-D mesh: over its depth, and the area fraction in
+      its plane), particle-to-fluid mass loading (over the mesh depth, and
+      over a slab one mean diameter deep): one-way coupling (a coupled
+      false cloud) above a loading of 0.1 warns;
+    - particle relaxation time tau_p = rho_p d^2/(18 mu), the flow's largest
+      shear rate and the Stokes number on it, and deltaT/tau_p: the
+      straight paths of a step need deltaT << tau_p (warns above 0.1);
+    - the critical sticking speed of an equal pair of mean size, against
+      the shear's approach speed (shear rate x d);
+    - the Tabor parameter of the adhesion: the Hamaker (DMT) force holds
+      for a rigid contact, Tabor parameter below about 0.1; above 1 the
+      contact deforms under adhesion (Maugis, JKR), and it warns.
+    As the run goes (the log at every write, and at the end):
+    - collisions per particle per step and the mean free time;
+    - the mean normal approach speed, and the Hertz contact time at it (the
+      particles' youngsModulus and poissonsRatio of the cloud's
+      constantProperties) against the mean free time: a hard sphere's
+      collisions are binary and instantaneous, which warns above 0.1;
+    - contacts skipped by the inelastic-collapse cap, which warns.
+
+SourceFiles
+    SceneReport.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef SceneReport_H
+#define SceneReport_H
+
+#include "cohesiveHardSphereLaw.H"
+#include "stepCollisions.H"
+#include "dictionary.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class SceneReport Declaration
+\*---------------------------------------------------------------------------*/
+
+template<class CloudType>
+class SceneReport
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+    // Static data
+
+        //- Mass loading above which one-way coupling warns
+        static constexpr scalar maxOneWayLoading = 0.1;
+
+        //- deltaT/tau_p above which the straight paths warn
+        static constexpr scalar maxStepOverRelaxation = 0.1;
+
+        //- Tabor parameter above which the Hamaker (DMT) adhesion warns
+        static constexpr scalar maxTabor = 1;
+
+        //- Contact time over mean free time above which the hard sphere warns
+        static constexpr scalar maxContactOverFreeTime = 0.1;
+
+
+private:
+
+    // Private data
+
+        const CloudType& cloud_;
+
+        const cohesiveHardSphereLaw& law_;
+
+        //- The scene at the first step with particles
+        dictionary scene_;
+
+        //- Effective mass and radius of an equal pair of mean size
+        scalar mEff_;
+        scalar rEff_;
+
+        //- Effective Young's modulus of the particles (0: not given)
+        scalar EEff_;
+
+        //- Over the run: steps, particle-steps, particle-seconds, counts
+        label steps_;
+        scalar particleSteps_;
+        scalar particleTime_;
+        label collisions_;
+        label agglomerations_;
+        label capped_;
+        scalar approachSpeed_;
+
+
+    // Private Member Functions
+
+        //- The scene of the cloud as it is now
+        void describe(const scalar deltaT);
+
+        //- The numbers measured over the run so far
+        dictionary measured() const;
+
+        //- One line of the log: a number, what it decides
+        static void say
+        (
+            const char* what,
+            const scalar value,
+            const char* unit,
+            const std::string& verdict
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a cloud and its collision law
+        SceneReport(const CloudType& cloud, const cohesiveHardSphereLaw& law);
+
+
+    // Member Functions
+
+        //- Account for one step (counts over all processors); the first
+        //  with particles describes the scene
+        void step
+        (
+            const stepCollisions::counts& counts,
+            const label nParcels,
+            const scalar deltaT
+        );
+
+        //- Print the measured numbers and write the report to file (master)
+        void write(const fileName& file, const bool atEnd) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "SceneReport.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
