@@ -39,4 +39,14 @@ const Foam::dictionary& Foam::cohesionModel::lawCoeffs
 }
 
 
+Foam::scalar Foam::cohesionModel::effectiveModulus
+(
+    const scalar E,
+    const scalar nu
+)
+{
+    return E/(2*(1 - sqr(nu)));
+}
+
+
 // ************************************************************************* //

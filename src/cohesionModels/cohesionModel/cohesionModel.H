@@ -18,7 +18,7 @@ Description
     Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs; each
     law reads its coefficients from a sub-dictionary <law>Coeffs:
     \verbatim
-    cohesion        hamakerContact;     // none | hamakerContact | constantImpulse
+    cohesion        hamakerContact;     // none | hamakerContact | hertzDMT | constantImpulse
     hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
     \endverbatim
 
@@ -104,6 +104,10 @@ public:
             const dictionary& coeffs,
             const word& lawName
         );
+
+        //- Effective Young's modulus of two spheres of one material,
+        //  E* = [2 (1 - nu^2)/E]^-1 [Pa]
+        static scalar effectiveModulus(const scalar E, const scalar nu);
 
         //- Cohesive impulse for a pair of effective mass mEff [kg] and
         //  effective radius rEff [m] whose normal approach speed is

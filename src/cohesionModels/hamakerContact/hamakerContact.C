@@ -50,7 +50,7 @@ Foam::cohesionModels::hamakerContact::hamakerContact(const dictionary& coeffs)
 
 Foam::scalar Foam::cohesionModels::hamakerContact::EEff() const
 {
-    return E_/(2*(1 - sqr(nu_)));
+    return effectiveModulus(E_, nu_);
 }
 
 

@@ -1,0 +1,225 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::cohesionModels::hertzDMT
+
+Description
+    The cohesive impulse that gives the hard sphere the normal outcome of a
+    resolved head-on contact: Hertz elasticity, Tsuji's viscous damping and
+    a DMT adhesion force while in contact,
+
+        m* delta'' = -(4/3) E* sqrt(r*) delta^(3/2) - eta delta' + F,
+        eta = alpha sqrt(m* k_n),  k_n = 2 E* sqrt(r* delta),
+        F = A r* /(6 Dc^2),
+
+    with delta the overlap, E* = E/(2 (1 - nu^2)) (two spheres of one
+    material, as hamakerContact), k_n the Hertz tangent stiffness, and F
+    the paper's Hamaker force at contact (Eq. 30), which is DMT's pull-off
+    force 2 pi w r* with the work of adhesion w = A/(12 pi Dc^2). alpha is
+    set so that without adhesion the restitution is the model's e (Hertz
+    with this damping restitutes independently of speed).
+
+    In units of the overlap delta0 = (F/K)^(2/3), K = (4/3) E* sqrt(r*), at
+    which Hertz balances adhesion, and the speed V = sqrt(F delta0/m*), the
+    contact is x'' = 1 - x^(3/2) - alpha sqrt(3/2) x^(1/4) x': it depends
+    on alpha alone. So once, at construction, alpha is found from e, the
+    critical reduced approach speed vc below which the pair never separates
+    by bisection, and the effective restitution e_eff(v) = departure
+    speed/approach speed tabulated on 129 speeds from vc to 1e4 vc, evenly
+    in q = sqrt(ln(v/vc)), where e_eff rises linearly from zero; all by
+    adaptive Dormand-Prince 5(4) integration. A collision interpolates the
+    table by monotone cubic Hermite in q, so that it never leaves
+    [0, e_eff(1e4 vc)] < e; the log gives the error measured against direct
+    integration at the table's midpoints. Beyond the table the deficit
+    e - e_eff falls as v^(-6/5) (adhesion against the largest Hertz
+    force), continued from the table's last speed (3.5e-6 there for
+    e = 0.9).
+
+    Head-on approach speed u = n.G0, v = u/V:
+    - v > vc, the resolved contact separates: Jn,c = m* (e - e_eff) u, so
+      that the law's departure normal speed e u - Jn,c/m* is e_eff u, never
+      above e u; Eq. 20 never holds, so no repeat follows.
+    - v <= vc, it sticks: Jn,c = m* (1 + e) u, which cancels Jn,a (Jn = 0:
+      adhesion holds the pair against the whole repulsion) and passes Eq. 20
+      by m* u. A sliding pair under the paper's Eq. 21 then repeats at the
+      same approach speed, each repeat removing slip, until it sticks and
+      agglomerates; with agglomeration off it leaves with its normal
+      approach unchanged.
+    Oblique impacts take the normal outcome of the head-on one; the
+    tangential one follows the paper's friction law with the cohesive load
+    |Jn,a| + Jn,c (Eq. 7). tc = 0: the impulse is not a force over a time.
+
+    The Tabor parameter mu = (r* w^2/(E*^2 Dc^3))^(1/3) of each pair type
+    (effective radius) is logged when a type first collides, with a warning
+    when mu > 0.1, outside DMT's zone of Johnson & Greenwood's adhesion map
+    (1997). With A = 0, or e = 1 (no damping: the constant force does no
+    net work over the contact), every pair departs at e times its approach
+    and Jn,c = 0.
+
+    \verbatim
+    cohesion        hertzDMT;
+    hertzDMTCoeffs
+    {
+        A       1e-19;      // Hamaker constant [J], >= 0
+        E       7e10;       // Young's modulus of the particles [Pa], > 0
+        nu      0.16;       // Poisson ratio [-], in (-1, 0.5)
+        Dc      2e-10;      // surface separation at contact [m], > 0 (default)
+    }
+    \endverbatim
+    e of cohesiveHardSphereCoeffs must be in (0, 1]: no finite damping
+    gives e = 0 (above alpha = 1.8 the dry contact creeps back to zero
+    overlap without ever departing).
+
+SourceFiles
+    hertzDMT.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef hertzDMT_H
+#define hertzDMT_H
+
+#include "cohesionModel.H"
+#include "scalarList.H"
+#include "HashSet.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace cohesionModels
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class hertzDMT Declaration
+\*---------------------------------------------------------------------------*/
+
+class hertzDMT
+:
+    public cohesionModel
+{
+public:
+
+    // Static data
+
+        //- Intervals of the table
+        static const label nIntervals = 128;
+
+        //- Largest approach speed of the table over the critical one
+        static const scalar tableSpan;
+
+        //- Largest Tabor parameter for which DMT holds
+        static const scalar maxTabor;
+
+
+private:
+
+    // Private data
+
+        //- Hamaker constant [J]
+        scalar A_;
+
+        //- Young's modulus [Pa]
+        scalar E_;
+
+        //- Poisson ratio [-]
+        scalar nu_;
+
+        //- Surface separation at contact [m]
+        scalar Dc_;
+
+        //- The model's normal restitution [-]
+        scalar e_;
+
+        //- Tsuji's damping coefficient whose dry restitution is e [-]
+        scalar alpha_;
+
+        //- Every pair departs at e times its approach: A = 0 or e = 1
+        bool noLoss_;
+
+        //- Critical reduced approach speed [-]
+        scalar vCrit_;
+
+        //- Table step in q = sqrt(ln(v/vCrit))
+        scalar dq_;
+
+        //- Effective restitution at the table's speeds
+        scalarList eEff_;
+
+        //- Its derivative in q there
+        scalarList slope_;
+
+        //- Largest interpolation error measured at construction [-]
+        scalar errorBound_;
+
+        //- Quantised log(r*) of the pair types reported so far
+        mutable labelHashSet reported_;
+
+        //- r* of the last collision, reported [m]
+        mutable scalar lastREff_;
+
+
+    // Private Member Functions
+
+        //- Build the table and measure its error
+        void tabulate();
+
+        //- Effective restitution at reduced approach speed v > vCrit,
+        //  interpolated
+        scalar eEffInterpolated(const scalar v) const;
+
+        //- Log the Tabor parameter of a new pair type, once
+        void report(const scalar mEff, const scalar rEff) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("hertzDMT");
+
+
+    // Constructors
+
+        //- Construct from the cohesiveHardSphereCoeffs dictionary
+        explicit hertzDMT(const dictionary& coeffs);
+
+
+    //- Destructor
+    virtual ~hertzDMT() = default;
+
+
+    // Member Functions
+
+        //- Effective Young's modulus of two spheres of this material [Pa]
+        scalar EEff() const;
+
+        //- Speed unit V of a pair [m/s]
+        scalar speedUnit(const scalar mEff, const scalar rEff) const;
+
+        //- Tabor parameter of a pair [-]
+        scalar tabor(const scalar rEff) const;
+
+        //- Jn,c giving the resolved contact's departure, or capture
+        virtual impulse Jnc
+        (
+            const scalar mEff,
+            const scalar rEff,
+            const scalar nG0
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace cohesionModels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
