@@ -23,6 +23,7 @@ PAPER_COEFFS = {
     "cohesion": "hamakerContact",
     "hamakerContactCoeffs": {"A": 1e-19, "E": 7e10, "nu": 0.16,
                              "Dc": 2e-10, "Ct": 1.43},
+    "hertzDMTCoeffs": {"A": 1e-19, "E": 7e10, "nu": 0.16, "Dc": 2e-10},
     "constantImpulseCoeffs": {"Jnc": 1e-14},
 }
 
@@ -96,8 +97,9 @@ def dictionary_text(coeffs, pairs):
     return "\n".join(body) + "\n"
 
 
-def run_text(text):
-    """Run the calculator on a dictionary file's text; a list of results."""
+def run_text(text, log=False):
+    """Run the calculator on a dictionary file's text; a list of results,
+    and with log=True also the text it wrote besides them."""
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "pairs.dict")
         with open(path, "w") as fh:
@@ -112,15 +114,20 @@ def run_text(text):
         for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega"):
             if key in r:
                 r[key] = np.array(r[key])
+    if log:
+        return results, "".join(line + "\n" for line in proc.stdout.splitlines()
+                                if not line.startswith("{"))
     return results
 
 
-def run(coeffs, pairs):
-    """Collide each pair once; one result mapping per pair, in order."""
-    results = run_text(dictionary_text(coeffs, pairs))
+def run(coeffs, pairs, log=False):
+    """Collide each pair once; one result mapping per pair, in order (and
+    with log=True the calculator's other output)."""
+    out = run_text(dictionary_text(coeffs, pairs), log)
+    results = out[0] if log else out
     if len(results) != len(pairs):
         raise RuntimeError(f"{len(pairs)} pairs in, {len(results)} results out")
-    return results
+    return out
 
 
 def effective_properties(d1, d2, rho1, rho2):
@@ -129,12 +136,24 @@ def effective_properties(d1, d2, rho1, rho2):
     return m1 * m2 / (m1 + m2), r1 * r2 / (r1 + r2)
 
 
+def effective_modulus(E, nu):
+    """E* of two spheres of one material, [2 (1 - nu^2)/E]^-1 (model.md)."""
+    return E / (2 * (1 - nu**2))
+
+
+def tabor_parameter(rEff, A, E, nu, Dc=2e-10):
+    """Tabor's mu = (r* w^2/(E*^2 z0^3))^(1/3), with the work of adhesion
+    w = A/(12 pi Dc^2) and z0 = Dc, as hertzDMT logs it."""
+    w = A / (12 * math.pi * Dc**2)
+    return (rEff * w**2 / (effective_modulus(E, nu) ** 2 * Dc**3)) ** (1 / 3)
+
+
 def critical_speed(d1, d2, rho1=2200.0, rho2=2200.0, coeffs=PAPER_COEFFS):
     """Closed-form critical normal approach speed of hamakerContact
     (model.md): below it Eq. 20 holds and a sticking pair agglomerates."""
     h = coeffs["hamakerContactCoeffs"]
     mEff, rEff = effective_properties(d1, d2, rho1, rho2)
-    EEff = h["E"] / (2 * (1 - h["nu"] ** 2))
+    EEff = effective_modulus(h["E"], h["nu"])
     K = (h.get("Ct", 1.43) / 6) * (mEff**2 / EEff**2) ** 0.2 \
         * h["A"] * rEff**0.8 / h.get("Dc", 2e-10) ** 2
     return (K / (mEff * coeffs["e"])) ** (5 / 6)

@@ -6,7 +6,8 @@ velocity and the line of centres; 0 = head-on) of two spin-free spheres
 through the calculator cohesiveCollide, and draws where the pair bounces or
 agglomerates, sliding or sticking, and the effective normal restitution
 -n.G/n.G0 of the bounces. Prints the critical normal approach speed found
-by a head-on sweep and the closed form of model.md.
+by a head-on sweep and the closed form of model.md (hamakerContact) or the
+resolved contact's (hertzDMT, scripts/resolvedContact.py).
 
 Needs the project's environment: source scripts/env.sh first.
 """
@@ -19,6 +20,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cohesive_collide as cc  # noqa: E402
+import resolvedContact as rc  # noqa: E402
 
 
 def parse_args(argv=None):
@@ -35,6 +37,8 @@ def parse_args(argv=None):
     p.add_argument("--Ct", type=float, default=1.43, help="contact-time coefficient (1.43)")
     p.add_argument("--Dc", type=float, default=2e-10, help="contact separation [m] (2e-10)")
     p.add_argument("--tangentialCriterion", choices=["paper", "none"], default="paper")
+    p.add_argument("--cohesion", choices=["hamakerContact", "hertzDMT"],
+                   default="hamakerContact", help="cohesion law (hamakerContact)")
     p.add_argument("--speeds", type=float, nargs=2, default=[1e-3, 1.0],
                    metavar=("MIN", "MAX"), help="impact speed range [m/s] (1e-3 1)")
     p.add_argument("--resolution", type=int, default=120,
@@ -46,17 +50,28 @@ def parse_args(argv=None):
 def main(argv=None):
     args = parse_args(argv)
     coeffs = copy.deepcopy(cc.PAPER_COEFFS)
-    coeffs.update(e=args.e, f=args.f, tangentialCriterion=args.tangentialCriterion)
+    coeffs.update(e=args.e, f=args.f, tangentialCriterion=args.tangentialCriterion,
+                  cohesion=args.cohesion)
     coeffs["hamakerContactCoeffs"] = dict(A=args.A, E=args.E, nu=args.nu,
                                           Ct=args.Ct, Dc=args.Dc)
+    coeffs["hertzDMTCoeffs"] = dict(A=args.A, E=args.E, nu=args.nu, Dc=args.Dc)
+    hamaker = args.cohesion == "hamakerContact"
 
-    v_closed = cc.critical_speed(args.d1, args.d2, args.rho, args.rho, coeffs)
+    if hamaker:
+        v_ref = cc.critical_speed(args.d1, args.d2, args.rho, args.rho, coeffs)
+        reference = "closed form"
+    else:
+        pair = rc.Pair(d1=args.d1, d2=args.d2, rho1=args.rho, rho2=args.rho, E=args.E,
+                       nu=args.nu, A=args.A, Dc=args.Dc, e=args.e)
+        v_ref = rc.critical_speed(pair, rc.tuned_alpha(pair))
+        reference = "resolved contact"
     v_sweep, width = cc.critical_speed_sweep(coeffs, args.d1, args.d2, args.rho, args.rho)
+    law = f"Ct = {args.Ct:g}" if hamaker else "hertzDMT"
     print(f"pair d1 = {args.d1:g} m, d2 = {args.d2:g} m, rho = {args.rho:g} kg/m3, "
-          f"e = {args.e:g}, f = {args.f:g}, A = {args.A:g} J, Ct = {args.Ct:g}")
+          f"e = {args.e:g}, f = {args.f:g}, A = {args.A:g} J, {law}")
     print(f"critical normal approach speed: sweep {v_sweep:.9g} m/s "
-          f"(bracket {width:.2g}), closed form {v_closed:.9g} m/s, "
-          f"relative difference {abs(v_sweep - v_closed) / v_closed:.2g}")
+          f"(bracket {width:.2g}), {reference} {v_ref:.9g} m/s, "
+          f"relative difference {abs(v_sweep - v_ref) / v_ref:.2g}")
 
     speeds = np.logspace(np.log10(args.speeds[0]), np.log10(args.speeds[1]), args.resolution)
     angles = np.linspace(0.0, 89.0, args.resolution)
@@ -92,8 +107,8 @@ def main(argv=None):
     cmap = ListedColormap(["#9ecae1", "#3182bd", "#e6550d", "#fdae6b"])
     ax1.pcolormesh(speeds, angles, regime, cmap=cmap, vmin=-0.5, vmax=3.5, shading="nearest")
     vn = np.linspace(0, 89, 200)
-    ax1.plot(v_closed / np.cos(np.radians(vn)), vn, "k--", lw=1,
-             label=f"n.G0 = critical {100 * v_closed:.2f} cm/s")
+    ax1.plot(v_ref / np.cos(np.radians(vn)), vn, "k--", lw=1,
+             label=f"n.G0 = critical {100 * v_ref:.2f} cm/s")
     handles = [plt.Rectangle((0, 0), 1, 1, color=cmap(i)) for i in range(4)]
     ax1.legend(handles + ax1.get_lines(),
                ["bounce, slide", "bounce, stick", "agglomerate, stick",
@@ -104,7 +119,8 @@ def main(argv=None):
             title=f"outcome (regime of the first exchange), "
                   f"tangentialCriterion {args.tangentialCriterion}")
     # Red where a repeat rebounds faster than the pair came (above e): the
-    # Hertz-timed Jn,c of a slow approach exceeds m*(1 + e) n.G0
+    # Hertz-timed Jn,c of hamakerContact for a slow approach exceeds
+    # m*(1 + e) n.G0; hertzDMT never departs above e
     viridis = plt.get_cmap("viridis").copy()
     viridis.set_over("red")
     mesh = ax2.pcolormesh(speeds, angles, restitution, cmap=viridis,
@@ -116,7 +132,7 @@ def main(argv=None):
             title=f"effective normal restitution (e = {args.e:g}); white: agglomerates")
     fig.suptitle(f"d1 = {args.d1 * 1e6:g} um, d2 = {args.d2 * 1e6:g} um, "
                  f"rho = {args.rho:g} kg/m3, f = {args.f:g}, A = {args.A:g} J, "
-                 f"E = {args.E:g} Pa, nu = {args.nu:g}, Ct = {args.Ct:g}")
+                 f"E = {args.E:g} Pa, nu = {args.nu:g}, {law}")
     fig.savefig(args.output, dpi=120)
     print(f"wrote {args.output}")
     return 0

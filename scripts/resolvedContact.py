@@ -18,7 +18,8 @@ The effective restitution is the exit speed over v; a pair whose energy
 delta = 0 again and sticks (e_eff = 0: an agglomerate).
 
 Against it, the hard-sphere law: the same head-on pairs through the
-calculator cohesiveCollide (hamakerContact, Ct = 1.43), one exchange each.
+calculator cohesiveCollide (hamakerContact, Ct = 1.43), one exchange each,
+and with hertzDMT, the law whose Jn,c reproduces this contact's outcome.
 Both critical sticking speeds, e_eff over speeds and the wall time per contact
 of each go to singleContact.csv and singleContact.png.
 
@@ -78,7 +79,7 @@ class Pair:
 
     @property
     def EEff(self):
-        return self.E / (2 * (1 - self.nu**2))
+        return cc.effective_modulus(self.E, self.nu)
 
     @property
     def kHertz(self):
@@ -88,11 +89,13 @@ class Pair:
     def Fpull(self):
         return self.A * self.rEff / (6 * self.Dc**2)
 
-    def coeffs(self):
-        """The calculator's coefficients for this pair (hamakerContact)."""
+    def coeffs(self, cohesion="hamakerContact"):
+        """The calculator's coefficients for this pair and cohesion law."""
         c = copy.deepcopy(cc.PAPER_COEFFS)
         c["e"] = self.e
-        c["hamakerContactCoeffs"].update(A=self.A, E=self.E, nu=self.nu, Dc=self.Dc)
+        c["cohesion"] = cohesion
+        for law in ("hamakerContactCoeffs", "hertzDMTCoeffs"):
+            c[law].update(A=self.A, E=self.E, nu=self.nu, Dc=self.Dc)
         return c
 
 
@@ -214,10 +217,11 @@ def head_on(pair, v):
                               rho1=pair.rho1, rho2=pair.rho2)
 
 
-def hard_sphere_curve(pair, speeds):
+def hard_sphere_curve(pair, speeds, cohesion="hamakerContact"):
     """(outcome, e_eff) of the hard-sphere law at each approach speed."""
     curve = []
-    for v, r in zip(speeds, cc.run(pair.coeffs(), [head_on(pair, v) for v in speeds])):
+    pairs = [head_on(pair, v) for v in speeds]
+    for v, r in zip(speeds, cc.run(pair.coeffs(cohesion), pairs)):
         bounce = r["outcome"] == "bounce"
         curve.append((r["outcome"], (r["U2"] - r["U1"])[0] / v if bounce else 0.0))
     return curve
@@ -247,7 +251,7 @@ def hard_sphere_cost(pair, v=0.1, many=10000, few=10):
         / (many - few)
 
 
-def plot(path, speeds, resolved, hard, v_crit_resolved, v_crit_hard, e,
+def plot(path, speeds, resolved, hard, dmt, v_crit_resolved, v_crit_hard, e,
          cost_hard):
     import matplotlib
     matplotlib.use("Agg")
@@ -259,6 +263,8 @@ def plot(path, speeds, resolved, hard, v_crit_resolved, v_crit_hard, e,
              label="resolved Hertz-DMT, Tsuji damping")
     ax1.plot(speeds, [h[1] for h in hard], "s-", ms=4,
              label="hard-sphere law (cohesiveCollide, Ct = 1.43)")
+    ax1.plot(speeds, [h[1] for h in dmt], "x", ms=6, color="C2",
+             label="hard-sphere law, cohesion hertzDMT")
     ax1.axvline(v_crit_resolved, color="C0", ls="--", lw=1,
                 label=f"critical, resolved: {100 * v_crit_resolved:.3g} cm/s")
     ax1.axvline(v_crit_hard, color="C1", ls="--", lw=1,
@@ -298,6 +304,7 @@ def main(argv=None):
     resolved = [collide(pair, v, alpha, steps_per_contact=args.steps) for v in speeds]
     v_crit_resolved = critical_speed(pair, alpha, steps_per_contact=args.steps)
     hard = hard_sphere_curve(pair, speeds)
+    dmt = hard_sphere_curve(pair, speeds, "hertzDMT")
     v_crit_hard = cc.critical_speed(pair.d1, pair.d2, pair.rho1, pair.rho2, pair.coeffs())
     cost_hard = hard_sphere_cost(pair)
 
@@ -306,11 +313,13 @@ def main(argv=None):
         w = csv.writer(fh)
         w.writerow(["v", "e_eff_resolved", "outcome_resolved", "steps_resolved",
                     "cost_resolved_s", "e_eff_hard_sphere", "outcome_hard_sphere",
-                    "cost_hard_sphere_s"])
-        for v, c, (outcome, e_hard) in zip(speeds, resolved, hard):
+                    "cost_hard_sphere_s", "e_eff_hertzDMT", "outcome_hertzDMT"])
+        for v, c, (outcome, e_hard), (outcome_dmt, e_dmt) in zip(speeds, resolved,
+                                                                  hard, dmt):
             w.writerow([f"{v:.6g}", f"{c.e_eff:.6g}", c.outcome, c.steps,
-                        f"{c.seconds:.4g}", f"{e_hard:.6g}", outcome, f"{cost_hard:.4g}"])
-    plot(os.path.join(args.out, "singleContact.png"), speeds, resolved, hard,
+                        f"{c.seconds:.4g}", f"{e_hard:.6g}", outcome, f"{cost_hard:.4g}",
+                        f"{e_dmt:.6g}", outcome_dmt])
+    plot(os.path.join(args.out, "singleContact.png"), speeds, resolved, hard, dmt,
          v_crit_resolved, v_crit_hard, pair.e, cost_hard)
 
     cost_resolved = np.mean([c.seconds for c in resolved])
@@ -319,9 +328,10 @@ def main(argv=None):
           f"{args.steps} steps per contact time")
     print(f"critical sticking speed: resolved {v_crit_resolved:.4g} m/s, "
           f"hard sphere {v_crit_hard:.4g} m/s (closed form)")
-    for v, c, (_, e_hard) in zip(speeds, resolved, hard):
+    for v, c, (_, e_hard), (_, e_dmt) in zip(speeds, resolved, hard, dmt):
         print(f"v = {v:.3g} m/s: e_eff resolved {c.e_eff:.4f} ({c.outcome}, "
-              f"{c.steps} steps, {c.seconds * 1e3:.3g} ms), hard sphere {e_hard:.4f}")
+              f"{c.steps} steps, {c.seconds * 1e3:.3g} ms), hard sphere {e_hard:.4f}, "
+              f"hertzDMT {e_dmt:.4f}")
     print(f"cost per contact: resolved {cost_resolved:.3g} s ({steps:.0f} steps, "
           f"{cost_resolved / steps:.3g} s a step), hard sphere {cost_hard:.3g} s; "
           f"ratio {cost_resolved / cost_hard:.3g}")
