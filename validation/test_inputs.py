@@ -45,15 +45,24 @@ BAD_SCALARS = [
     ((H, "Dc"), 0.0, "(0, inf)"),
     ((H, "Ct"), -1.43, "(0, inf)"),
     (("constantImpulseCoeffs", "Jnc"), -1e-14, "[0, inf)"),
+    (("hertzDMTCoeffs", "A"), -1e-19, "[0, inf)"),
+    (("hertzDMTCoeffs", "E"), 0.0, "(0, inf)"),
+    (("hertzDMTCoeffs", "E"), -7e10, "(0, inf)"),
+    (("hertzDMTCoeffs", "nu"), 0.5, "(-1, 0.5)"),
+    (("hertzDMTCoeffs", "nu"), -1.0, "(-1, 0.5)"),
+    (("hertzDMTCoeffs", "Dc"), 0.0, "(0, inf)"),
+    (("hertzDMTCoeffs", "Dc"), -2e-10, "(0, inf)"),
 ]
+
+# The law of each coefficients sub-dictionary
+LAW = {"constantImpulseCoeffs": "constantImpulse", "hertzDMTCoeffs": "hertzDMT"}
 
 
 @pytest.mark.parametrize("path,value,allowed", BAD_SCALARS,
                          ids=[f"{p[-1]}={v}" for p, v, _ in BAD_SCALARS])
 def test_bad_scalar_names_keyword_value_and_range(path, value, allowed):
     c = changed(path, value)
-    if path[0] == "constantImpulseCoeffs":
-        c["cohesion"] = "constantImpulse"
+    c["cohesion"] = LAW.get(path[0], c["cohesion"])
     msg = error_of(c)
     key = path[-1]
     assert f"keyword '{key}'" in msg
@@ -65,7 +74,7 @@ BAD_WORDS = [
     ("tangentialCriterion", "Eq21", "(paper none)"),
     ("agglomerateInertia", "matrix", "(paper tensor)"),
     ("agglomeration", "maybe", "on/off"),
-    ("cohesion", "liquidBridge", "constantImpulse hamakerContact none"),
+    ("cohesion", "liquidBridge", "constantImpulse hamakerContact hertzDMT none"),
 ]
 
 
@@ -84,18 +93,31 @@ def test_required_keywords_have_no_default(key):
     assert f"'{key}'" in msg and "not found" in msg
 
 
+@pytest.mark.parametrize("law", [H, "hertzDMTCoeffs"])
 @pytest.mark.parametrize("key", ["A", "E", "nu"])
-def test_required_hamaker_coefficients_have_no_default(key):
-    msg = error_of(changed((H, key), None))
+def test_required_law_coefficients_have_no_default(law, key):
+    c = changed((law, key), None)
+    c["cohesion"] = LAW.get(law, c["cohesion"])
+    msg = error_of(c)
     assert f"'{key}'" in msg and "not found" in msg
 
 
-def test_missing_law_coefficients_dictionary():
-    c = changed((H,), None)
-    assert "hamakerContactCoeffs" in error_of(c)
-    c = changed(("constantImpulseCoeffs",), None)
-    c["cohesion"] = "constantImpulse"
-    assert "constantImpulseCoeffs" in error_of(c)
+@pytest.mark.parametrize("law", [H, "constantImpulseCoeffs", "hertzDMTCoeffs"])
+def test_missing_law_coefficients_dictionary(law):
+    c = changed((law,), None)
+    c["cohesion"] = LAW.get(law, c["cohesion"])
+    assert law in error_of(c)
+
+
+def test_hertz_dmt_needs_some_restitution():
+    """No finite damping restitutes nothing: e = 0 is outside (0, 1]."""
+    c = changed(("e",), 0.0)
+    c["cohesion"] = "hertzDMT"
+    msg = error_of(c)
+    assert "keyword 'e'" in msg and "e = 0" in msg and "allowed range (0, 1]" in msg
+    c["e"] = 1e-3
+    (r,) = cc.run(c, [GOOD_PAIR])
+    assert r["outcome"] == "agglomerate"
 
 
 def test_unused_law_needs_no_coefficients():

@@ -115,6 +115,10 @@ def test_script_writes_table_and_plot(tmp_path, capsys):
     assert [r["outcome_resolved"] for r in rows] == ["agglomerate"] * 2 + ["bounce"] * 2
     assert all(int(r["steps_resolved"]) > 0 and float(r["cost_resolved_s"]) > 0
                and float(r["cost_hard_sphere_s"]) > 0 for r in rows)
+    # hertzDMT reproduces the resolved outcome (test_hertz_dmt.py in full)
+    for r in rows:
+        assert r["outcome_hertzDMT"] == r["outcome_resolved"]
+        assert abs(float(r["e_eff_hertzDMT"]) - float(r["e_eff_resolved"])) < 1e-4
     png = tmp_path / "singleContact.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
     out = capsys.readouterr().out
