@@ -136,8 +136,10 @@ def parser():
     opt(g, "f", type=_nonnegative, default=0.15, help="friction coefficient [-]")
     opt(g, "tangentialCriterion", choices=("paper", "none"), default="paper",
         help="paper: Eqs. 20 and 21; none: Eq. 20 alone")
-    opt(g, "cohesion", choices=("hamakerContact", "none"), default="hamakerContact",
-        help="cohesion law (none: the classic hard-sphere model)")
+    opt(g, "cohesion", choices=("hamakerContact", "hertzDMT", "none"),
+        default="hamakerContact",
+        help="cohesion law (hertzDMT: the resolved Hertz-DMT contact's outcome; "
+        "none: the classic hard-sphere model)")
     opt(g, "agglomeration", choices=("on", "off"), default="on",
         help="off: every collision bounces")
     opt(g, "velocity", choices=("zero", "fluid"), default="zero",
@@ -220,6 +222,8 @@ def check(v):
         errors.append("Poisson ratio %g is outside (-1, 0.5)" % v["poissonsRatio"])
     if v["restitution"] > 1:
         errors.append("restitution e = %g is above 1" % v["restitution"])
+    if v["cohesion"] == "hertzDMT" and v["restitution"] == 0:
+        errors.append("cohesion hertzDMT needs e > 0: no finite damping gives e = 0")
     if v["dParticle"] + 2 * v["minGap"] >= v["H"] / 2:
         errors.append("particles of d = %g m do not fit the channel of H = %g m"
                       % (v["dParticle"], v["H"]))
@@ -336,7 +340,7 @@ def parameters_text(v, command, particles):
             _entry("friction", number(v["friction"]), "f [-]"),
             _entry("tangentialCriterion", v["tangentialCriterion"], "paper | none"),
             _entry("agglomeration", v["agglomeration"], "on | off"),
-            _entry("cohesion", v["cohesion"], "hamakerContact | none"),
+            _entry("cohesion", v["cohesion"], "hamakerContact | hertzDMT | none"),
             _entry("hamakerA", number(v["hamakerA"]), "Hamaker constant [J]"),
             "",
             "// The particle run (icoUncoupledKinematicParcelFoam): %.3g cells per"
