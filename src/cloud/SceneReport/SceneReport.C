@@ -189,8 +189,8 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
         say
         (
             "Tabor parameter", tabor, "",
-            tabor < 0.1 ? "rigid (DMT) adhesion holds"
-          : tabor <= maxTabor ? "between DMT and JKR (Maugis)"
+            tabor <= cohesionModel::maxDMTTabor ? "rigid (DMT) adhesion holds"
+          : tabor <= 5 ? "between DMT and JKR (Maugis): DMT approximate"
           : "adhesion deforms the contact (JKR)"
         );
     }
@@ -211,10 +211,11 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
             << " the collisions are found on are first order in it."
             << " Reduce deltaT." << endl;
     }
-    if (tabor > maxTabor)
+    if (tabor > cohesionModel::maxDMTTabor)
     {
         WarningInFunction
-            << "Tabor parameter " << tabor << " (above " << maxTabor
+            << "Tabor parameter " << tabor << " (above "
+            << cohesionModel::maxDMTTabor
             << "): the contact deforms under adhesion, outside the range of"
             << " the rigid (DMT) adhesion of cohesion "
             << law_.cohesion().type() << '.' << endl;

@@ -26,8 +26,9 @@ Description
     - the critical sticking speed of an equal pair of mean size, against
       the shear's approach speed (shear rate x d);
     - the Tabor parameter of the adhesion: the Hamaker (DMT) force holds
-      for a rigid contact, Tabor parameter below about 0.1; above 1 the
-      contact deforms under adhesion (Maugis, JKR), and it warns.
+      for a rigid contact, Tabor parameter below 0.1
+      (cohesionModel::maxDMTTabor); above it the contact deforms under
+      adhesion (Maugis, then JKR above 5), and it warns.
     As the run goes (the log at every write, and at the end):
     - collisions per particle per step and the mean free time;
     - the mean normal approach speed, and the Hertz contact time at it (the
@@ -71,9 +72,6 @@ public:
 
         //- deltaT/tau_p above which the straight paths warn
         static constexpr scalar maxStepOverRelaxation = 0.1;
-
-        //- Tabor parameter above which the Hamaker (DMT) adhesion warns
-        static constexpr scalar maxTabor = 1;
 
         //- Contact time over mean free time above which the hard sphere warns
         static constexpr scalar maxContactOverFreeTime = 0.1;

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cohesionModel.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -46,6 +47,19 @@ Foam::scalar Foam::cohesionModel::effectiveModulus
 )
 {
     return E/(2*(1 - sqr(nu)));
+}
+
+
+Foam::scalar Foam::cohesionModel::hamakerTabor
+(
+    const scalar A,
+    const scalar Dc,
+    const scalar EEff,
+    const scalar rEff
+)
+{
+    const scalar w = A/(12*constant::mathematical::pi*sqr(Dc));
+    return cbrt(rEff*sqr(w)/(sqr(EEff)*pow3(Dc)));
 }
 
 

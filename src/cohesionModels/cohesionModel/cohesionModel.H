@@ -48,6 +48,12 @@ class cohesionModel
 {
 public:
 
+    // Static data
+
+        //- Largest Tabor parameter for which rigid (DMT) adhesion holds
+        //  (Johnson & Greenwood 1997: DMT below 0.1, JKR above 5)
+        static constexpr scalar maxDMTTabor = 0.1;
+
     //- The cohesive impulse of one collision
     struct impulse
     {
@@ -108,6 +114,17 @@ public:
         //- Effective Young's modulus of two spheres of one material,
         //  E* = [2 (1 - nu^2)/E]^-1 [Pa]
         static scalar effectiveModulus(const scalar E, const scalar nu);
+
+        //- Tabor parameter (rEff w^2/(E*^2 Dc^3))^(1/3) of a Hamaker
+        //  adhesion of constant A at contact separation Dc, with the work
+        //  of adhesion w = A/(12 pi Dc^2)
+        static scalar hamakerTabor
+        (
+            const scalar A,
+            const scalar Dc,
+            const scalar EEff,
+            const scalar rEff
+        );
 
         //- Cohesive impulse for a pair of effective mass mEff [kg] and
         //  effective radius rEff [m] whose normal approach speed is

@@ -7,7 +7,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "hamakerContact.H"
-#include "mathematicalConstants.H"
 #include "coeffReaders.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -76,9 +75,7 @@ Foam::scalar Foam::cohesionModels::hamakerContact::taborParameter
     const scalar rEff
 ) const
 {
-    const scalar w = A_/(12*constant::mathematical::pi*sqr(Dc_));
-
-    return cbrt(rEff*sqr(w)/(sqr(EEff())*pow3(Dc_)));
+    return hamakerTabor(A_, Dc_, EEff(), rEff);
 }
 
 

@@ -105,8 +105,7 @@ public:
             const scalar nG0
         ) const;
 
-        //- Tabor parameter (rEff w^2/(E*^2 Dc^3))^(1/3) of the adhesion,
-        //  with the work of adhesion w = A/(12 pi Dc^2)
+        //- Tabor parameter of the adhesion (hamakerTabor)
         virtual scalar taborParameter(const scalar rEff) const;
 };
 

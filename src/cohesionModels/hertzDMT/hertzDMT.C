@@ -28,7 +28,6 @@ namespace cohesionModels
 
 const Foam::scalar Foam::cohesionModels::hertzDMT::tableSpan = 1e4;
 
-const Foam::scalar Foam::cohesionModels::hertzDMT::maxTabor = 0.1;
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -429,7 +428,7 @@ void Foam::cohesionModels::hertzDMT::report
         return;
     }
 
-    const scalar mu = tabor(rEff);
+    const scalar mu = taborParameter(rEff);
     OStringStream msg;
     msg << "hertzDMT: pair type r* = " << rEff << " m: Tabor parameter mu = "
         << mu;
@@ -440,10 +439,10 @@ void Foam::cohesionModels::hertzDMT::report
             << " kg)";
     }
 
-    const bool outside = mu > maxTabor;
+    const bool outside = mu > maxDMTTabor;
     if (outside)
     {
-        msg << "; mu > " << maxTabor << ": outside DMT's range (Johnson &"
+        msg << "; mu > " << maxDMTTabor << ": outside DMT's range (Johnson &"
             << " Greenwood 1997: DMT below 0.1, JKR above 5), where the"
             << " pull-off force is between DMT's 2 pi w r* and JKR's"
             << " 1.5 pi w r*";
@@ -484,12 +483,13 @@ Foam::scalar Foam::cohesionModels::hertzDMT::speedUnit
 }
 
 
-Foam::scalar Foam::cohesionModels::hertzDMT::tabor(const scalar rEff) const
+Foam::scalar Foam::cohesionModels::hertzDMT::taborParameter
+(
+    const scalar rEff
+) const
 {
-    const scalar w = A_/(12*constant::mathematical::pi*sqr(Dc_));
-    return std::cbrt(rEff*sqr(w)/(sqr(EEff())*pow3(Dc_)));
+    return hamakerTabor(A_, Dc_, EEff(), rEff);
 }
-
 
 Foam::cohesionModel::impulse Foam::cohesionModels::hertzDMT::Jnc
 (

@@ -112,8 +112,6 @@ public:
         //- Largest approach speed of the table over the critical one
         static const scalar tableSpan;
 
-        //- Largest Tabor parameter for which DMT holds
-        static const scalar maxTabor;
 
 
 private:
@@ -200,8 +198,8 @@ public:
         //- Speed unit V of a pair [m/s]
         scalar speedUnit(const scalar mEff, const scalar rEff) const;
 
-        //- Tabor parameter of a pair [-]
-        scalar tabor(const scalar rEff) const;
+        //- Tabor parameter of a pair (hamakerTabor) [-]
+        virtual scalar taborParameter(const scalar rEff) const;
 
         //- Jn,c giving the resolved contact's departure, or capture
         virtual impulse Jnc
