@@ -1058,6 +1058,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     const label nBefore = returnReduce(cloud.size(), sumOp<label>());
     const scalar massBefore = cloudMass();
+    scene_.begin(nBefore, dt);
 
     gather();
     timer.lap("gather");

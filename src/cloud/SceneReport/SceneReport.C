@@ -290,9 +290,8 @@ Foam::SceneReport<CloudType>::SceneReport
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::SceneReport<CloudType>::step
+void Foam::SceneReport<CloudType>::begin
 (
-    const stepCollisions::counts& counts,
     const label nParcels,
     const scalar deltaT
 )
@@ -301,7 +300,17 @@ void Foam::SceneReport<CloudType>::step
     {
         describe(deltaT);
     }
+}
 
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::step
+(
+    const stepCollisions::counts& counts,
+    const label nParcels,
+    const scalar deltaT
+)
+{
     ++steps_;
     particleSteps_ += nParcels;
     particleTime_ += nParcels*deltaT;

@@ -133,8 +133,11 @@ public:
 
     // Member Functions
 
-        //- Account for one step (counts over all processors); the first
-        //  with particles describes the scene
+        //- At the start of a step: the first with particles (nParcels over
+        //  all processors) describes the scene
+        void begin(const label nParcels, const scalar deltaT);
+
+        //- Account for one step (counts over all processors)
         void step
         (
             const stepCollisions::counts& counts,

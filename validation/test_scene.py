@@ -1,0 +1,171 @@
+"""The scene report of collisionModel cohesiveHardSphere (SceneReport): its
+numbers against hand calculations on the hard-disk gas, and its warnings
+raised exactly when their thresholds are crossed.
+
+The report is read from postProcessing/kinematicCloud/cohesiveHardSphere/0/
+scene (a dictionary with the sub-dictionaries scene and measured); the
+warnings from the solver's log.
+"""
+import copy
+import math
+import os
+import re
+
+import numpy as np
+import pytest
+
+import cohesive_collide as cc
+import hard_disk_gas as hdg
+from test_cloud import counters, set_entry
+
+SOLVER = "icoUncoupledKinematicParcelFoam"
+RHO_F, NU_F = 1.2, 1.5e-5          # the template's fluid
+
+
+def read_scene(directory):
+    """The report's two blocks as dicts of floats (coupled as a word)."""
+    path = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere",
+                        "0", "scene")
+    with open(path) as fh:
+        text = fh.read()
+    blocks = {}
+    for name in ("scene", "measured"):
+        body = re.search(r"\b%s\s*\{([^{}]*)\}" % name, text).group(1)
+        blocks[name] = {k: (float(v) if re.fullmatch(r"[-+0-9.eE]+", v) else v)
+                        for k, v in re.findall(r"(\w+)\s+([^;\s]+);", body)}
+    return blocks["scene"], blocks["measured"]
+
+
+def log_of(directory):
+    with open(os.path.join(directory, "log." + SOLVER)) as fh:
+        return fh.read()
+
+
+def gas(directory, coeffs=None, rho_f=RHO_F, nu_f=NU_F, E=None, steps=100, n=400):
+    """The hard-disk gas with the paper's coefficients (or coeffs), the
+    fluid's density and viscosity, and the particles' youngsModulus."""
+    g = hdg.make_case(str(directory), n=n, phi=0.2, seed=2,
+                      coeffs=copy.deepcopy(coeffs or cc.PAPER_COEFFS),
+                      end_time=steps * 0.02 * 10e-6 / 0.05)
+    props = os.path.join(g["directory"], "constant", "transportProperties")
+    set_entry(props, "rhoInf", repr(rho_f))
+    set_entry(props, "nu", repr(nu_f))
+    if E is not None:
+        set_entry(os.path.join(g["directory"], "constant", "kinematicCloudProperties"),
+                  "youngsModulus", repr(E))
+    hdg.run_case(g["directory"])
+    return g
+
+
+@pytest.fixture(scope="module")
+def paper_gas(tmp_path_factory):
+    g = gas(tmp_path_factory.mktemp("scene") / "gas")
+    return g, read_scene(g["directory"]), counters(g["directory"])
+
+
+def test_scene_numbers_against_hand_calculations(paper_gas):
+    """Fractions, loading, relaxation time, the law's critical speed and
+    Tabor parameter, to 1e-9 relative."""
+    g, (scene, _), _ = paper_gas
+    n, d, rho = g["n"], g["diameter"], g["density"]
+    V = g["L"] ** 2 * g["Lz"]
+    mass = n * rho * math.pi * d ** 3 / 6
+    mu = RHO_F * NU_F
+    expected = {
+        "particles": n, "meanDiameter": d, "particleDensity": rho,
+        "fluidDensity": RHO_F, "fluidViscosity": mu, "meshVolume": V,
+        "meshDepth": g["Lz"],
+        "volumeFraction": n * math.pi * d ** 3 / 6 / V,
+        "massLoading": mass / (RHO_F * V),
+        "relaxationTime": rho * d ** 2 / (18 * mu),
+        "deltaTOverRelaxationTime": g["deltaT"] / (rho * d ** 2 / (18 * mu)),
+        "criticalSpeed": cc.critical_speed(d, d, rho, rho),
+        "maxShearRate": 0.0, "stokesNumber": 0.0, "shearApproachSpeed": 0.0,
+    }
+    for key, value in expected.items():
+        assert scene[key] == pytest.approx(value, rel=1e-9, abs=1e-300), key
+    # The Hamaker adhesion's Tabor parameter of an equal pair, r* = d/4
+    k = cc.PAPER_COEFFS["hamakerContactCoeffs"]
+    w = k["A"] / (12 * math.pi * k["Dc"] ** 2)
+    E_star = cc.effective_modulus(k["E"], k["nu"])
+    tabor = (0.25 * d * w ** 2 / (E_star ** 2 * k["Dc"] ** 3)) ** (1 / 3)
+    assert scene["taborParameter"] == pytest.approx(tabor, rel=1e-9)
+    assert scene["coupled"] == "false"
+
+
+def test_measured_numbers_against_the_counters(paper_gas):
+    """Collisions per particle per step and the mean free time from the
+    counters of collisions.dat: 2 C / (sum of the parcels of each step) and
+    sum of parcels x deltaT / (2 C); the Hertz contact time at the mean
+    approach speed from the cloud's youngsModulus."""
+    g, (_, measured), dat = paper_gas
+    C = dat[-1, 1]
+    parcels_before = np.concatenate([[g["n"]], dat[:-1, 6]])
+    assert measured["steps"] == len(dat)
+    assert measured["collisions"] == C and measured["agglomerations"] == dat[-1, 3]
+    assert measured["collisionsPerParticleStep"] == pytest.approx(
+        2 * C / parcels_before.sum(), rel=1e-9)
+    assert measured["meanFreeTime"] == pytest.approx(
+        parcels_before.sum() * g["deltaT"] / (2 * C), rel=1e-9)
+    # Approaches in a gas at 5 cm/s per component: of that order
+    v = measured["meanApproachSpeed"]
+    assert 0.01 < v < 0.2
+    m_eff, r_eff = 0.5 * g["mass"], 0.25 * g["diameter"]
+    E_star = cc.effective_modulus(7e10, 0.16)
+    tc = 2.87 * (m_eff ** 2 / (E_star ** 2 * r_eff * v)) ** 0.2
+    assert measured["contactTime"] == pytest.approx(tc, rel=1e-9)
+    assert measured["contactOverFreeTime"] == pytest.approx(tc / measured["meanFreeTime"],
+                                                            rel=1e-9)
+
+
+def test_paper_quartz_is_outside_dmt_and_one_way_warns(paper_gas):
+    """The paper's quartz pair has a Tabor parameter near 1: outside rigid
+    (DMT) adhesion, which warns; a mass loading of ~90 in a one-way cloud
+    warns; the step is far below the relaxation time, which does not."""
+    g, (scene, measured), _ = paper_gas
+    log = log_of(g["directory"])
+    assert scene["taborParameter"] > 0.1 and "Tabor parameter" in log
+    assert scene["massLoading"] > 0.1 and "One-way coupling at a mass loading" in log
+    assert "particle relaxation times" not in log
+    assert measured["contactOverFreeTime"] < 0.1 and "contacts overlap in time" not in log
+
+
+@pytest.mark.parametrize("side", [0.99, 1.01], ids=["below", "above"])
+def test_warnings_exactly_at_their_thresholds(tmp_path, side):
+    """The fluid's density set for a mass loading of 0.1 x side, its
+    viscosity for deltaT/tau_p = 0.1 x side, the Hamaker constant for a
+    Tabor parameter of 0.1 x side: the three warnings exactly above."""
+    probe = hdg.make_case(str(tmp_path / "probe"), n=400, phi=0.2, seed=2)
+    d, rho = probe["diameter"], probe["density"]
+    mass = probe["n"] * probe["mass"]
+    V = probe["L"] ** 2 * probe["Lz"]
+    rho_f = mass / (0.1 * side * V)
+    tau_p = probe["deltaT"] / (0.1 * side)
+    nu_f = rho * d ** 2 / (18 * tau_p) / rho_f
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    k = coeffs["hamakerContactCoeffs"]
+    E_star = cc.effective_modulus(k["E"], k["nu"])
+    # mu^3 = r* w^2/(E*^2 Dc^3), w = A/(12 pi Dc^2)
+    w = math.sqrt((0.1 * side) ** 3 * E_star ** 2 * k["Dc"] ** 3 / (0.25 * d))
+    k["A"] = w * 12 * math.pi * k["Dc"] ** 2
+    g = gas(tmp_path / "gas", coeffs=coeffs, rho_f=rho_f, nu_f=nu_f, steps=20)
+    scene, _ = read_scene(g["directory"])
+    assert scene["massLoading"] == pytest.approx(0.1 * side, rel=1e-9)
+    assert scene["deltaTOverRelaxationTime"] == pytest.approx(0.1 * side, rel=1e-9)
+    assert scene["taborParameter"] == pytest.approx(0.1 * side, rel=1e-9)
+    log = log_of(g["directory"])
+    above = side > 1
+    assert ("One-way coupling at a mass loading" in log) == above
+    assert ("particle relaxation times" in log) == above
+    assert ("Tabor parameter" in log and "outside the range" in log) == above
+
+
+@pytest.mark.parametrize("E, warns", [(7e10, False), (1e3, True)], ids=["quartz", "jelly"])
+def test_contact_time_warning_follows_the_measured_ratio(tmp_path, E, warns):
+    """A particle modulus of 1 kPa makes the Hertz contact last longer than
+    a tenth of the mean free time: the end of the run warns that the hard
+    sphere's instantaneous collisions do not hold; quartz does not."""
+    g = gas(tmp_path / "gas", E=E, steps=60, coeffs=dict(cc.PAPER_COEFFS, cohesion="none"))
+    _, measured = read_scene(g["directory"])
+    assert (measured["contactOverFreeTime"] > 0.1) == warns
+    assert ("contacts overlap in time" in log_of(g["directory"])) == warns
