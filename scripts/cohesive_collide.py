@@ -1,7 +1,7 @@
 """Python front end of the single-collision calculator `cohesiveCollide`.
 
 Writes the calculator's dictionary file from Python values, runs it, and
-reads its JSON lines back. Also the closed forms of ../shared/model.md that
+reads its JSON lines back. Also the closed forms of src/collisionLaw/model.md that
 scripts and tests compare the calculator with.
 """
 import json
