@@ -175,8 +175,11 @@ def test_output_is_one_json_line_per_pair_with_17_digits():
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "p.dict")
         open(path, "w").write(text)
-        out = subprocess.run([cc.executable(), path], capture_output=True, text=True,
-                             check=True).stdout.splitlines()
+        lines = subprocess.run([cc.executable(), path], capture_output=True, text=True,
+                               check=True).stdout.splitlines()
+    # The law's log (its selection) on lines of their own, not JSON
+    out = [line for line in lines if line.startswith("{")]
+    assert all(line.startswith("Selecting ") for line in lines if line not in out)
     assert len(out) == 2
     assert '"outcome": "bounce"' in out[0] and '"U1": [' in out[0]
     assert '"outcome": "agglomerate"' in out[1] and '"omega": [' in out[1]

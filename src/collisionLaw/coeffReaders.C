@@ -134,26 +134,4 @@ bool Foam::coeffReaders::getSwitch(const dictionary& dict, const word& key)
 }
 
 
-Foam::label Foam::coeffReaders::getChoice
-(
-    const dictionary& dict,
-    const word& key,
-    const wordList& choices
-)
-{
-    const word str(dict.get<word>(key, keyType::LITERAL));
-    const label index = choices.find(str);
-
-    if (index < 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Bad value of keyword '" << key << "' in dictionary "
-            << dict.name() << ": " << key << " = " << str
-            << " is not one of " << choices << nl
-            << exit(FatalIOError);
-    }
-    return index;
-}
-
-
 // ************************************************************************* //

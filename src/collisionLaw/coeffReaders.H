@@ -23,6 +23,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "wordList.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,13 +73,27 @@ scalar getScalarOrDefault
 //- Required on/off keyword (on/off, yes/no, true/false)
 bool getSwitch(const dictionary& dict, const word& key);
 
-//- Required keyword whose word is one of the choices; returns its index
-label getChoice
+//- Required keyword whose word is one of the choices' names
+template<class EnumType>
+EnumType getChoice
 (
     const dictionary& dict,
     const word& key,
-    const wordList& choices
-);
+    const Enum<EnumType>& choices
+)
+{
+    const word str(dict.get<word>(key, keyType::LITERAL));
+
+    if (!choices.found(str))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Bad value of keyword '" << key << "' in dictionary "
+            << dict.name() << ": " << key << " = " << str
+            << " is not one of " << choices.toc() << nl
+            << exit(FatalIOError);
+    }
+    return choices[str];
+}
 
 } // End namespace coeffReaders
 } // End namespace Foam

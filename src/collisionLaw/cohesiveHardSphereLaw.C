@@ -12,17 +12,19 @@ License
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-const Foam::wordList Foam::cohesiveHardSphereLaw::tangentialCriterionNames
+const Foam::Enum<Foam::cohesiveHardSphereLaw::tangentialCriterionType>
+Foam::cohesiveHardSphereLaw::tangentialCriterionNames
 ({
-    "paper",
-    "none"
+    {tangentialCriterionType::paper, "paper"},
+    {tangentialCriterionType::none, "none"},
 });
 
 
-const Foam::wordList Foam::cohesiveHardSphereLaw::agglomerateInertiaNames
+const Foam::Enum<Foam::cohesiveHardSphereLaw::agglomerateInertiaType>
+Foam::cohesiveHardSphereLaw::agglomerateInertiaNames
 ({
-    "paper",
-    "tensor"
+    {agglomerateInertiaType::paper, "paper"},
+    {agglomerateInertiaType::tensor, "tensor"},
 });
 
 
@@ -34,26 +36,20 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
     f_(coeffReaders::getScalar(coeffs, "f", coeffReaders::atLeast(0))),
     tangentialCriterion_
     (
-        tangentialCriterionType
+        coeffReaders::getChoice
         (
-            coeffReaders::getChoice
-            (
-                coeffs,
-                "tangentialCriterion",
-                tangentialCriterionNames
-            )
+            coeffs,
+            "tangentialCriterion",
+            tangentialCriterionNames
         )
     ),
     agglomerateInertia_
     (
-        agglomerateInertiaType
+        coeffReaders::getChoice
         (
-            coeffReaders::getChoice
-            (
-                coeffs,
-                "agglomerateInertia",
-                agglomerateInertiaNames
-            )
+            coeffs,
+            "agglomerateInertia",
+            agglomerateInertiaNames
         )
     ),
     agglomeration_(coeffReaders::getSwitch(coeffs, "agglomeration")),

@@ -60,6 +60,7 @@ SourceFiles
 #define cohesiveHardSphereLaw_H
 
 #include "cohesionModel.H"
+#include "Enum.H"
 #include "vector.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -165,11 +166,11 @@ public:
 
     // Static data
 
-        //- Names of tangentialCriterionType, in order
-        static const wordList tangentialCriterionNames;
+        //- Names of tangentialCriterionType
+        static const Enum<tangentialCriterionType> tangentialCriterionNames;
 
-        //- Names of agglomerateInertiaType, in order
-        static const wordList agglomerateInertiaNames;
+        //- Names of agglomerateInertiaType
+        static const Enum<agglomerateInertiaType> agglomerateInertiaNames;
 
         //- Cap on the immediate re-collisions of one collision
         static const label maxRepeats = 100;

@@ -14,7 +14,8 @@ Group
 Description
     Single-collision calculator of the cohesive hard-sphere law: collides
     each listed pair of spheres once and writes the outcome as one JSON
-    object per pair, one per line, to standard output.
+    object per pair, one per line, to standard output (the law's log lines
+    never start with '{').
 
     Input, an OpenFOAM dictionary file:
     \verbatim
@@ -121,7 +122,8 @@ int main(int argc, char *argv[])
     (
         "Collide pairs of spheres once by the cohesive hard-sphere law of"
         " Kosinski & Hoffmann (2010) and write one JSON object per pair to"
-        " standard output.\n"
+        " standard output, a line each (the law's log lines never start"
+        " with '{').\n"
         "The dictionary file holds a cohesiveHardSphereCoeffs sub-dictionary,"
         " exactly as in constant/kinematicCloudProperties, and a list 'pairs'"
         " of entries { d1; d2; rho1; rho2; x1; x2; U1; U2; omega1; omega2; }"

@@ -154,6 +154,20 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
 }
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::RandomNonOverlappingInjection<CloudType>::startVelocity
+>
+Foam::RandomNonOverlappingInjection<CloudType>::startVelocityNames
+({
+    {startVelocity::zero, "zero"},
+    {startVelocity::fluid, "fluid"},
+});
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -168,14 +182,14 @@ Foam::RandomNonOverlappingInjection<CloudType>::RandomNonOverlappingInjection
     nParticles_(this->coeffDict().template get<label>("nParticles")),
     seed_(this->coeffDict().template get<label>("seed")),
     rnd_(seed_),
-    fluidVelocity_
+    velocity_
     (
         coeffReaders::getChoice
         (
             this->coeffDict(),
             "velocity",
-            wordList({"zero", "fluid"})
-        ) == 1
+            startVelocityNames
+        )
     ),
     minGap_
     (
@@ -238,7 +252,7 @@ Foam::RandomNonOverlappingInjection<CloudType>::RandomNonOverlappingInjection
     nParticles_(im.nParticles_),
     seed_(im.seed_),
     rnd_(im.rnd_),
-    fluidVelocity_(im.fluidVelocity_),
+    velocity_(im.velocity_),
     minGap_(im.minGap_),
     diameters_(im.diameters_),
     positions_(im.positions_),
@@ -310,7 +324,9 @@ void Foam::RandomNonOverlappingInjection<CloudType>::setProperties
 {
     parcel.d() = diameters_[parcelI];
     parcel.U() =
-        fluidVelocity_ ? this->owner().U()[parcel.cell()] : Zero;
+        velocity_ == startVelocity::fluid
+      ? this->owner().U()[parcel.cell()]
+      : Zero;
 }
 
 

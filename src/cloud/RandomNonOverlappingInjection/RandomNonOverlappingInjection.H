@@ -61,6 +61,7 @@ SourceFiles
 
 #include "InjectionModel.H"
 #include "Random.H"
+#include "Enum.H"
 #include "distributionModel.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -77,6 +78,19 @@ class RandomNonOverlappingInjection
 :
     public InjectionModel<CloudType>
 {
+public:
+
+    // Public data types
+
+        //- The particles' velocity at injection
+        enum class startVelocity { zero, fluid };
+
+        //- Names of startVelocity
+        static const Enum<startVelocity> startVelocityNames;
+
+
+private:
+
     // Private data
 
         //- Number of particles
@@ -89,8 +103,8 @@ class RandomNonOverlappingInjection
         //  own generator is seeded by processor)
         Random rnd_;
 
-        //- Start with the fluid's velocity (or at rest)
-        bool fluidVelocity_;
+        //- At rest, or with the fluid's velocity
+        startVelocity velocity_;
 
         //- Least surface gap between particles, and to walls [m]
         scalar minGap_;

@@ -21,13 +21,18 @@ Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
 
     if (!cstrIter.found())
     {
-        FatalIOErrorInFunction(coeffs)
-            << "Bad value of keyword 'cohesion' in dictionary "
-            << coeffs.name() << ": cohesion = " << lawName
-            << " is not one of "
-            << dictionaryConstructorTablePtr_->sortedToc() << nl
+        FatalIOErrorInLookup
+        (
+            coeffs,
+            "cohesion",
+            lawName,
+            *dictionaryConstructorTablePtr_
+        )   << "Bad value of keyword 'cohesion' in dictionary "
+            << coeffs.name() << ": cohesion = " << lawName << nl
             << exit(FatalIOError);
     }
+
+    Info<< "Selecting cohesion model " << lawName << endl;
 
     return autoPtr<cohesionModel>(cstrIter()(coeffs));
 }
