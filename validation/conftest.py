@@ -4,3 +4,20 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 sys.path.insert(0, HERE)
+
+# The fast tier (`bash scripts/test.sh -m fast`, about a minute): the law
+# through the calculator, its inputs and the theory; tests that run an
+# OpenFOAM case (test_cloud, test_parallel, ...) are in the full suite only
+FAST_MODULES = {"test_law", "test_inputs", "test_hertz_dmt", "test_regime_map",
+                "test_setup", "test_single_contact"}
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "fast: the calculator, law and theory tests, "
+                            "no OpenFOAM case run (bash scripts/test.sh -m fast)")
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.module.__name__ in FAST_MODULES and "cloud" not in item.name:
+            item.add_marker("fast")
