@@ -428,11 +428,8 @@ void Foam::stepCollisions::run
     imageShifts_.clear();
     forAll(spheres_, i)
     {
-        const sphere& s = spheres_[i];
-        const point x1(s.x + s.U*deltaT);
-        const vector r(s.r, s.r, s.r);
         items_.append(image{i, Zero});
-        startBoxes_.append(boundBox(min(s.x, x1) - r, max(s.x, x1) + r));
+        startBoxes_.append(pathBox(i, 0));
     }
     for (const image& im : images)
     {
