@@ -331,7 +331,7 @@ Foam::cohesionModels::hertzDMT::hertzDMT(const dictionary& coeffs)
 
 void Foam::cohesionModels::hertzDMT::tabulate()
 {
-    alpha_ = dampingFor(e_);
+    alpha_ = tsujiAlpha(e_);
     const reducedContact contact(1, alpha_);
     vCrit_ = stickingSpeed(contact);
 
@@ -463,6 +463,12 @@ void Foam::cohesionModels::hertzDMT::report
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::cohesionModels::hertzDMT::tsujiAlpha(const scalar e)
+{
+    return dampingFor(e);
+}
+
 
 Foam::scalar Foam::cohesionModels::hertzDMT::EEff() const
 {

@@ -192,6 +192,12 @@ public:
 
     // Member Functions
 
+        //- Tsuji's alpha (eta = alpha sqrt(m* k_n), k_n the Hertz tangent
+        //  stiffness 2 E* sqrt(r* delta)) whose dry head-on restitution is
+        //  e in (0, 1), at any speed; the law's own, for the soft-sphere
+        //  pair model hertzDMT too
+        static scalar tsujiAlpha(const scalar e);
+
         //- Effective Young's modulus of two spheres of this material [Pa]
         scalar EEff() const;
 
