@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Check a developed plane-channel flow against Poiseuille's profile.
 
-Reads U (an ASCII volVectorField) of an OpenFOAM case at one time, averages
+Reads U (an ASCII volVectorField; ``--field``, e.g. DPMFoam's U.air) of an
+OpenFOAM case at one time, averages
 its x-component over x (rows of cells at the same height), and compares it
 with the analytic laminar profile
 
@@ -207,8 +208,8 @@ def read_ubar(case):
         raise PoiseuilleError("%s: cannot read Ubar '%s': give --Umean" % (path, value))
 
 
-def time_dirs(case):
-    """Names of the time directories of ``case`` holding U, sorted by time."""
+def time_dirs(case, field="U"):
+    """Names of the time directories of ``case`` holding ``field``, sorted by time."""
     if not os.path.isdir(case):
         raise PoiseuilleError("no such case directory: %s" % case)
     out = []
@@ -217,31 +218,34 @@ def time_dirs(case):
             t = float(name)
         except ValueError:
             continue
-        if any(os.path.isfile(os.path.join(case, name, "U" + e)) for e in ("", ".gz")):
+        if any(os.path.isfile(os.path.join(case, name, field + e)) for e in ("", ".gz")):
             out.append((t, name))
     return [n for t, n in sorted(out)]
 
 
-def _pick_time(case, time):
-    names = time_dirs(case)
+def _pick_time(case, time, field):
+    names = time_dirs(case, field)
     if not names:
-        raise PoiseuilleError("%s has no time directory with U (run the flow first)" % case)
+        raise PoiseuilleError("%s has no time directory with %s (run the flow first)"
+                              % (case, field))
     if time is None:
         return names[-1]
     for n in names:
         if abs(float(n) - float(time)) <= 1e-9 * max(1.0, abs(float(time))):
             return n
-    raise PoiseuilleError("%s has no time %s with U (times: %s)" % (case, time, " ".join(names)))
+    raise PoiseuilleError("%s has no time %s with %s (times: %s)"
+                          % (case, time, field, " ".join(names)))
 
 
-def _profile(case, name, geom):
-    """x-averaged rows (y, u, dy) of U at time ``name``."""
-    U = read_vol_vector(os.path.join(case, name, "U"))
+def _profile(case, name, geom, field):
+    """x-averaged rows (y, u, dy) of ``field`` at time ``name``."""
+    U = read_vol_vector(os.path.join(case, name, field))
     ncells = len(geom["centres"])
     if len(U) == 1:
         U = np.tile(U, (ncells, 1))
     if len(U) != ncells:
-        raise PoiseuilleError("%s/%s/U has %d values for %d cells" % (case, name, len(U), ncells))
+        raise PoiseuilleError("%s/%s/%s has %d values for %d cells"
+                              % (case, name, field, len(U), ncells))
     cpath = os.path.join(case, name, "C")
     centres = geom["centres"]
     if os.path.isfile(cpath) or os.path.isfile(cpath + ".gz"):
@@ -260,8 +264,8 @@ def _profile(case, name, geom):
     return y, u, dy, H
 
 
-def check_poiseuille(case, time=None, Umean=None, tolerance=0.01):
-    """Compare U of ``case`` at ``time`` (default: the latest) with Poiseuille.
+def check_poiseuille(case, time=None, Umean=None, tolerance=0.01, field="U"):
+    """Compare ``field`` of ``case`` at ``time`` (default: the latest) with Poiseuille.
 
     Returns a dict: ``time`` (name), ``H``, ``Umean``, ``y`` (row heights
     from the bottom wall), ``u`` (x-averaged Ux of the rows), ``u_analytic``,
@@ -273,14 +277,14 @@ def check_poiseuille(case, time=None, Umean=None, tolerance=0.01):
     change of the profile since, relative to 1.5 U_mean; None without one),
     ``tolerance`` and ``passed`` (|centreline_ratio/1.5 - 1| <= tolerance).
     """
-    name = _pick_time(case, time)
+    name = _pick_time(case, time, field)
     if Umean is None:
         Umean = read_ubar(case)
     Umean = float(Umean)
     if not Umean > 0:
         raise PoiseuilleError("U_mean must be positive, got %g" % Umean)
     geom = cell_geometry(case)
-    y, u, dy, H = _profile(case, name, geom)
+    y, u, dy, H = _profile(case, name, geom, field)
     if len(y) < 4:
         raise PoiseuilleError("only %d rows of cells across the channel" % len(y))
     eta = y / H
@@ -291,10 +295,10 @@ def check_poiseuille(case, time=None, Umean=None, tolerance=0.01):
     ratio = uc / Umean
     bulk = float(np.sum(u * dy) / H)
     previous, change = None, None
-    earlier = [n for n in time_dirs(case) if 0 < float(n) < float(name)]
+    earlier = [n for n in time_dirs(case, field) if 0 < float(n) < float(name)]
     if earlier:
         previous = earlier[-1]
-        yp, up, _, _ = _profile(case, previous, geom)
+        yp, up, _, _ = _profile(case, previous, geom, field)
         if len(up) == len(u):
             change = float(np.max(np.abs(u - up)) / (1.5 * Umean))
     return {
@@ -342,14 +346,16 @@ def main(argv=None):
         "Poiseuille's u = 6 U_mean (y/H)(1 - y/H); exit 1 when the centreline "
         "ratio u_c/U_mean is off 1.5 by more than the tolerance.")
     p.add_argument("case", help="case directory (with constant/polyMesh, <time>/U)")
-    p.add_argument("--time", help="time directory (default: the latest with U)")
+    p.add_argument("--field", default="U",
+                   help="velocity field (default U; DPMFoam's: U.air)")
+    p.add_argument("--time", help="time directory (default: the latest with the field)")
     p.add_argument("--Umean", type=float,
                    help="mean velocity [m/s] (default: Ubar of system/fvOptions)")
     p.add_argument("--tolerance", type=float, default=0.01,
                    help="allowed relative error of the centreline ratio (default 0.01)")
     a = p.parse_args(argv)
     try:
-        r = check_poiseuille(a.case, a.time, a.Umean, a.tolerance)
+        r = check_poiseuille(a.case, a.time, a.Umean, a.tolerance, a.field)
     except PoiseuilleError as err:
         print("checkPoiseuille.py: error: %s" % err, file=sys.stderr)
         return 2

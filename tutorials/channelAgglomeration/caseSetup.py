@@ -6,6 +6,7 @@ options here; this script checks them, derives the rest and writes
 
     flow/system/caseParameters        the channel, the fluid, the flow run
     particles/system/caseParameters   the same, plus particles and cloud run
+    coupled/system/caseParameters     the same for the two-way coupled run
 
 The cases' dictionaries ``#include "<system>/caseParameters"`` and take
 their values from it ($H, $Ubar, $dParticle, ...): nothing else needs
@@ -92,7 +93,9 @@ def parser():
         description="The paper's channel (Kosinski & Hoffmann 2010, Figs. 5-7): "
         "develop the laminar flow (flow/), then let the particles collide and "
         "agglomerate in it, frozen (particles/), and draw Fig. 7 "
-        "(collisions.png) and Fig. 6 (particles.png). Defaults are the "
+        "(collisions.png) and Fig. 6 (particles.png); with -coupled the flow "
+        "and the particles together (coupled/, collisionsCoupled.png and "
+        "particlesCoupled.png). Defaults are the "
         "paper's scene; H and the fluid, which the paper does not give, are "
         "air at 20 C in a 3 mm channel (see README.md).",
         formatter_class=_Formatter,
@@ -113,6 +116,10 @@ def parser():
         help="fluid kinematic viscosity [m2/s]")
     opt(g, "rhoInf", type=_positive, default=1.2, metavar="KGM3",
         help="fluid density [kg/m3] (the particles' drag; the flow does not need it)")
+    opt(g, "depth", type=_positive, default=None, metavar="M",
+        help="thickness dz of the one-cell-thick 2-D mesh [m] (default H/32, "
+        "square cells); only a coupled run feels it: the particles' mass and "
+        "volume are spread over it")
     opt(g, "flowEndTime", type=_positive, default=None, metavar="S",
         help="flow development time [s] (default 0.3 H^2/nu)")
     opt(g, "flowDeltaT", type=_positive, default=None, metavar="S",
@@ -156,6 +163,12 @@ def parser():
     opt(g, "np", type=_count, default=1, metavar="N",
         help="processors: N > 1 decomposes the particle run in N slabs along "
         "the channel (decomposePar, mpirun, reconstructPar)")
+    g.add_argument("-coupled", action="store_true",
+                   help="two-way coupled: DPMFoam solves the flow with the "
+                   "particles' drag and volume fraction in it, from the "
+                   "developed flow, held at U_mean (coupled/); without it the "
+                   "particles move in the frozen flow (particles/, "
+                   "icoUncoupledKinematicParcelFoam)")
 
     g = p.add_argument_group("this script only")
     g.add_argument("-restoreDefaults", action="store_true",
@@ -184,8 +197,13 @@ def derive(a):
     deltaT = writeInterval / max(1, round(writeInterval / deltaT))
     mu = a.nu * a.rhoInf
     tau = a.rho * a.d ** 2 / (18 * mu)
+    # The mesh is one cell (dz) thick: a coupled run puts the particles'
+    # mass and volume in that depth
+    dz = a.depth if a.depth else dx
+    particleMass = a.particles * a.rho * math.pi * a.d ** 3 / 6
+    channelVolume = L * H * dz
     return {
-        "H": H, "L": L, "minusL": -L, "dz": dx,
+        "H": H, "L": L, "minusL": -L, "dz": dz,
         "nCellsX": N_CELLS_X, "nCellsY": N_CELLS_Y,
         "fluidNu": a.nu, "fluidRhoInf": a.rhoInf, "Re": a.Re,
         "Umean": Umean, "Umax": Umax,
@@ -202,10 +220,14 @@ def derive(a):
         "cloudEndTime": a.endTime, "cloudDeltaT": deltaT,
         "cloudWriteInterval": writeInterval, "cloudMaxCo": a.maxCo,
         "nProcs": a.np,
+        "coupling": "twoWay" if a.coupled else "oneWay",
         "cellsPerStep": Umax * deltaT / dx,
         "tauP": tau,
         "Rep0": Umax * a.d / a.nu,
         "areaFraction": a.particles * math.pi * a.d ** 2 / 4 / (L * H),
+        "volumeFraction": particleMass / a.rho / channelVolume,
+        "massLoading": particleMass / (a.rhoInf * channelVolume),
+        "cellLoading": a.rho * math.pi * a.d ** 3 / 6 / (a.rhoInf * dx * dx * dz),
     }
 
 
@@ -288,12 +310,12 @@ def parameters_text(v, command, particles):
         lines += ["// %s" % command]
     lines += [
         "",
-        "// The channel: L = 4 H, %d x %d square cells, one cell (dz) thick"
+        "// The channel: L = 4 H, %d x %d square cells of H/32, one cell (dz) thick"
         % (N_CELLS_X, N_CELLS_Y),
         _entry("H", number(v["H"]), "channel height [m]"),
         _entry("L", number(v["L"]), "channel length, 4 H [m]"),
         _entry("minusL", number(v["minusL"]), "-L, a cyclic separation [m]"),
-        _entry("dz", number(v["dz"]), "cell size and thickness, H/32 [m]"),
+        _entry("dz", number(v["dz"]), "thickness [m], H/32 unless -depth"),
         _entry("nCellsX", number(v["nCellsX"]), ""),
         _entry("nCellsY", number(v["nCellsY"]), ""),
         "",
@@ -323,6 +345,12 @@ def parameters_text(v, command, particles):
             "// The particles: quartz-like spheres, one particle per parcel",
             _entry("nParticles", number(v["nParticles"]),
                    "area fraction %.3g%%" % (100 * v["areaFraction"])),
+            "// Two-way coupled (../coupled) they are nParticles in the channel's",
+            "// one-cell depth dz: volume fraction %.3g, mass loading (particle mass"
+            % v["volumeFraction"],
+            "// over the fluid's, rhoInf L H dz) %.3g; one particle's mass over its"
+            % v["massLoading"],
+            "// cell's fluid %.3g" % v["cellLoading"],
             _entry("seed", number(v["seed"]), "of the random positions"),
             _entry("dParticle", number(v["dParticle"]), "primary diameter [m]"),
             _entry("rhoParticle", number(v["rhoParticle"]), "[kg/m3]"),
@@ -339,15 +367,16 @@ def parameters_text(v, command, particles):
             _entry("cohesion", v["cohesion"], "hamakerContact | none"),
             _entry("hamakerA", number(v["hamakerA"]), "Hamaker constant [J]"),
             "",
-            "// The particle run (icoUncoupledKinematicParcelFoam): %.3g cells per"
+            "// The particle run (../particles: icoUncoupledKinematicParcelFoam,",
+            "// ../coupled: DPMFoam): %.3g cells per step at the centreline;"
             % v["cellsPerStep"],
-            "// step at the centreline; particle relaxation time %.3g s"
-            % v["tauP"],
+            "// particle relaxation time %.3g s" % v["tauP"],
             _entry("cloudEndTime", number(v["cloudEndTime"]), "[s]"),
             _entry("cloudDeltaT", number(v["cloudDeltaT"]), "[s]"),
             _entry("cloudWriteInterval", number(v["cloudWriteInterval"]), "[s]"),
             _entry("cloudMaxCo", number(v["cloudMaxCo"]), "[-]"),
             _entry("nProcs", "%d" % v["nProcs"], "processors (system/decomposeParDict)"),
+            _entry("coupling", v["coupling"], "oneWay: ../particles | twoWay: ../coupled"),
         ]
     return HEADER % ("dictionary", "system", "caseParameters") + "\n".join(lines) + "\n" + FOOTER
 
@@ -371,12 +400,11 @@ def main(argv=None):
         for e in errors:
             print("caseSetup.py: error: %s" % e, file=sys.stderr)
         return 2
-    flow = os.path.join(HERE, "flow")
-    part = os.path.join(HERE, "particles")
-    _write(os.path.join(flow, "system", "caseParameters"),
+    _write(os.path.join(HERE, "flow", "system", "caseParameters"),
            parameters_text(v, command, particles=False))
-    _write(os.path.join(part, "system", "caseParameters"),
-           parameters_text(v, command, particles=True))
+    for case in ("particles", "coupled"):
+        _write(os.path.join(HERE, case, "system", "caseParameters"),
+               parameters_text(v, command, particles=True))
     if a.restoreDefaults:
         if not a.quiet:
             print("caseSetup.py: default caseParameters written")
@@ -395,6 +423,12 @@ def main(argv=None):
               "relaxation time %.3g s, Re_p <= %.2f at rest in the flow)"
               % (v["nParticles"], number(v["dParticle"]), number(v["rhoParticle"]),
                  100 * v["areaFraction"], v["tauP"], v["Rep0"]))
+        print("Mass loading %.3g (particle mass / (fluid density x channel volume "
+              "L H dz), dz = %s m the mesh's depth; volume fraction %.3g; one "
+              "particle's mass / its cell's fluid %.3g): %s"
+              % (v["massLoading"], number(v["dz"]), v["volumeFraction"], v["cellLoading"],
+                 "two-way coupled (DPMFoam, coupled/)" if v["coupling"] == "twoWay"
+                 else "one-way, the flow frozen (particles/)"))
         print("Particle run: to t = %s s in steps of %s s (%.3g cells per step at the "
               "centreline), written every %s s"
               % (number(v["cloudEndTime"]), number(v["cloudDeltaT"]), v["cellsPerStep"],
