@@ -1,7 +1,8 @@
 """The channel tutorial (tutorials/channelAgglomeration) and its scripts:
 caseSetup.py's options and the dictionaries it feeds,
 scripts/checkPoiseuille.py against an analytic profile, plotCollisions.py
-and plotParticles.py on made-up output, and the whole chain, short.
+and plotParticles.py on made-up output, and the whole chain, short, one-way
+and two-way coupled.
 
 Tolerances: an analytic Poiseuille field written with 17 digits reads back
 to 1e-12; positions are compared with the exact separation d (1e-12
@@ -130,6 +131,38 @@ def test_dictionaries_take_the_options(tmp_path):
     mesh = expand(flow, "system/blockMeshDict")
     assert "0.08" in mesh and "0.02" in mesh                          # L = 4 H
     assert re.search(r"\bdeltaT\s+2e-05;", expand(part, "system/controlDict"))
+
+
+def test_coupled_case_is_the_particle_case_coupled(tmp_path):
+    """-coupled (listed by ./Allrun -help): the coupled case's particles,
+    model and run are the particle case's, its cloud coupled; caseSetup
+    writes the coupling and the mass loading, particle mass over
+    rhoInf L H dz (dz = H/32, or -depth)."""
+    dest = tutorial_copy(tmp_path)
+    proc = subprocess.run(["./Allrun", "-help"], cwd=dest, capture_output=True, text=True)
+    assert proc.returncode == 0 and "-coupled" in proc.stdout and "-depth" in proc.stdout
+    proc = case_setup(dest, "-coupled")
+    assert proc.returncode == 0, proc.stderr
+    mass = 20000 * 2200 * np.pi / 6 * D ** 3
+    loading = mass / (1.2 * 0.012 * 0.003 * 0.003 / 32)
+    assert "Mass loading %.3g " % loading in proc.stdout and "two-way" in proc.stdout
+    part, coupled = dest / "particles", dest / "coupled"
+    assert re.search(r"\bcoupling\s+twoWay;", (coupled / "system" / "caseParameters").read_text())
+    one, two = (expand(case, "constant/kinematicCloudProperties") for case in (part, coupled))
+    assert entries_text(one, "subModels") == entries_text(two, "subModels")
+    assert entries(one, "solution")["coupled"] == "false"
+    assert entries(two, "solution")["coupled"] == "true"
+    assert entries(two, "constantProperties") == dict(entries(one, "constantProperties"),
+                                                       alphaMax="0.99")
+    runs = [dict(re.findall(r"^(\w+)\s+([^;{}]+);", expand(case, "system/controlDict"), re.M))
+            for case in (part, coupled)]
+    assert runs[1].pop("application") == "DPMFoam"
+    assert runs[0].pop("application") == "icoUncoupledKinematicParcelFoam"
+    assert runs[0] == runs[1]
+    assert entries(expand(coupled, "system/controlDict"), "meanVelocity")["U"] == "U.air"
+    proc = case_setup(dest, "-coupled", "-depth", str(100 * 0.003 / 32))
+    assert "Mass loading %.3g " % (loading / 100) in proc.stdout
+    assert "( 0 0 0.009375 )" in expand(dest / "flow", "system/blockMeshDict")
 
 
 # --------------------------------------------------------- checkPoiseuille
@@ -261,28 +294,29 @@ def test_snapshot_tells_agglomerates_from_primaries(tmp_path):
 
 # --------------------------------------------------------------- the chain
 
-def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
-    """The tutorial, reduced: flow to 0.06 s (0.1 H^2/nu, 1334 steps,
-    developed to 0.1%), 5000 particles for 1 ms (275 steps), both figures.
-    The developed flow
-    is Poiseuille's; particle mass is conserved to 1e-12 and the parcels are
-    N0 - agglomerations at every write; the counters never decrease and
-    agglomerations never exceed collisions; no particle is lost or outside
-    the channel; the figures are drawn from the run's own counters. The
-    particles decomposed on two processors give the same counters and
-    cloud. A further run keeps the flow."""
-    dest = tutorial_copy(tmp_path)
-    n0 = 5000
-    options = ["-flowEndTime", "0.06", "-particles", str(n0), "-endTime", "0.001",
-               "-writeInterval", "0.0002"]
-    proc = subprocess.run(["./Allrun"] + options, cwd=dest, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "passed" in proc.stdout and "particles: 275 steps" in proc.stdout
-    flow = cp.check_poiseuille(str(dest / "flow"))
-    assert abs(flow["centreline_ratio"] / 1.5 - 1) < 0.01 and flow["passed"]
+N0 = 5000
+# The tutorial, reduced: flow to 0.06 s (0.1 H^2/nu, 1334 steps, developed to
+# 0.1%), 5000 particles for 1 ms (275 steps), written every 0.2 ms
+REDUCED = ["-flowEndTime", "0.06", "-particles", str(N0), "-endTime", "0.001",
+           "-writeInterval", "0.0002"]
 
-    part = str(dest / "particles")
-    c = pc.read_collisions(part)
+
+@pytest.fixture(scope="module")
+def reduced_channel(tmp_path_factory):
+    """A copy of the tutorial and its reduced one-way run: (copy, the run)."""
+    dest = tutorial_copy(tmp_path_factory.mktemp("reduced"))
+    proc = subprocess.run(["./Allrun"] + REDUCED, cwd=dest, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return dest, proc
+
+
+def check_books(case, n0, proc):
+    """The particle run's invariants: particle mass conserved to 1e-12 and
+    the parcels N0 - agglomerations at every write; counters that never
+    decrease, agglomerations never above collisions; no particle lost or
+    outside the channel; the printed totals (of the figures) the run's own.
+    Returns the counters and the write times."""
+    c = pc.read_collisions(case)
     books = np.column_stack([c["collisions"], c["bounces"], c["agglomerations"],
                              c["repeats"], c["wallCollisions"]])
     assert np.all(np.diff(books, axis=0) >= 0)
@@ -290,10 +324,10 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
     assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
     mass0 = n0 * 2200 * np.pi * D ** 3 / 6
     L, H = 0.012, 0.003
-    times = fl.cloud_times(part)
+    times = fl.cloud_times(case)
     assert len(times) >= 5
     for name in times:
-        cloud = fl.read_cloud(part, name)
+        cloud = fl.read_cloud(case, name)
         t = fl.time_value(name)
         k = np.argmin(np.abs(c["time"] - t))
         assert abs(c["time"][k] - t) < 1e-9
@@ -303,17 +337,30 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
         x, r = cloud["positions"], cloud["d"] / 2
         assert np.all((x[:, 0] >= 0) & (x[:, 0] <= L))
         assert np.all((x[:, 1] >= r * (1 - 1e-9)) & (x[:, 1] <= H - r * (1 - 1e-9)))
-
-    # The figures, from these counters: the printed totals are the run's
-    assert (dest / "collisions.png").stat().st_size > 10000
-    assert (dest / "particles.png").stat().st_size > 10000
     assert ("collisions %d, agglomerations %d" % (c["collisions"][-1], c["agglomerations"][-1])
             in proc.stdout)
+    return c, times
+
+
+def test_the_reduced_channel_runs_and_keeps_its_books(reduced_channel):
+    """The tutorial, reduced (REDUCED), and both figures. The developed flow
+    is Poiseuille's; the particle run keeps its books (check_books); the
+    figures are drawn. The particles decomposed on two processors give the
+    same counters and cloud. A further run keeps the flow."""
+    dest, proc = reduced_channel
+    assert "passed" in proc.stdout and "particles: 275 steps" in proc.stdout
+    flow = cp.check_poiseuille(str(dest / "flow"))
+    assert abs(flow["centreline_ratio"] / 1.5 - 1) < 0.01 and flow["passed"]
+
+    part = str(dest / "particles")
+    c, times = check_books(part, N0, proc)
+    assert (dest / "collisions.png").stat().st_size > 10000
+    assert (dest / "particles.png").stat().st_size > 10000
 
     # Decomposed in two slabs (the cyclic ends join them as well): the same
     # counters and, reconstructed, the same cloud
     serial = {name: fl.read_cloud(part, name) for name in times}
-    proc = subprocess.run(["./Allrun"] + options + ["-np", "2"], cwd=dest,
+    proc = subprocess.run(["./Allrun"] + REDUCED + ["-np", "2"], cwd=dest,
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "developed before" in proc.stdout
@@ -327,8 +374,54 @@ def test_the_reduced_channel_runs_and_keeps_its_books(tmp_path):
         rows = [r[np.lexsort(r.T[::-1])] for r in rows]
         np.testing.assert_allclose(rows[1], rows[0], rtol=1e-9, atol=1e-12)
 
-    proc = subprocess.run(["./Allrun"] + options[:2] + ["-particles", "20", "-endTime",
+    proc = subprocess.run(["./Allrun"] + REDUCED[:2] + ["-particles", "20", "-endTime",
                           "0.0001"], cwd=dest, capture_output=True, text=True)
     assert proc.returncode == 0 and "developed before" in proc.stdout, proc.stdout
+
+
+def test_the_reduced_coupled_channel_keeps_its_books(reduced_channel):
+    """./Allrun -coupled, reduced (REDUCED, from the same developed flow):
+    DPMFoam with the same particles keeps the same books (check_books) and
+    draws both figures. The drive starts from the developed flow's gradient
+    and holds the mean velocity: every step's, before its correction, within
+    1e-3 of U_mean after the first 10 (in the first, the particles put in at
+    rest take their momentum from the fluid faster than the drive has
+    learnt). The particles' momentum comes from the fluid: the drive's
+    impulse beyond the developed gradient, per fluid mass, is the particles'
+    momentum per fluid mass plus the extra wall friction of the profile they
+    flattened (5% measured; 20% allowed). ./Allclean removes both runs and
+    the flow."""
+    dest, _ = reduced_channel
+    proc = subprocess.run(["./Allrun"] + REDUCED + ["-coupled"], cwd=dest,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "developed before" in proc.stdout and "coupled: 275 steps" in proc.stdout
+    case = str(dest / "coupled")
+    log = open(os.path.join(case, "log.DPMFoam")).read()
+    assert "Selecting collision model cohesiveHardSphere" in log
+    c, times = check_books(case, N0, proc)
+    assert (dest / "collisionsCoupled.png").stat().st_size > 10000
+    assert (dest / "particlesCoupled.png").stat().st_size > 10000
+
+    gradient = float(re.search(r"\bgradient\s+([^;]+);", (
+        dest / "flow" / cp.time_dirs(str(dest / "flow"))[-1] / "uniform"
+        / "momentumSourceProperties").read_text()).group(1))
+    g0 = float(re.search(r"meanVelocity: g = \(([^ ]+) 0 0\) at the start", log).group(1))
+    assert abs(g0 / gradient - 1) < 1e-12
+    t, Umean, g = np.loadtxt(os.path.join(case, "postProcessing", "meanVelocity", "0",
+                                          "meanVelocity.dat")).T
+    np.testing.assert_allclose(t, c["time"], rtol=0, atol=1e-12)
+    assert np.all(np.abs(Umean[10:] / 5 - 1) < 1e-3), np.abs(Umean / 5 - 1).max()
+
+    cloud = fl.read_cloud(case, times[-1])
+    momentum = (cloud["rho"] * np.pi * cloud["d"] ** 3 / 6 * cloud["U"][:, 0]).sum()
+    fluidMass = 1.2 * 0.012 * 0.003 * 0.003 / 32
+    # Every step's g (the next step's force) and its correction of U, which
+    # adds to U what it adds to g dt: their impulse beyond g0 is sum(g - g0) dt
+    impulse = np.sum(g - g0) * (t[1] - t[0])
+    assert momentum / fluidMass <= impulse <= 1.2 * momentum / fluidMass
+
     subprocess.run(["./Allclean"], cwd=dest, check=True, capture_output=True)
-    assert not (dest / "flow" / "constant" / "polyMesh").exists()
+    for path in ("flow/constant/polyMesh", "coupled/constant/polyMesh", "coupled/0",
+                 "collisionsCoupled.png"):
+        assert not (dest / path).exists(), path
