@@ -351,10 +351,15 @@ void Foam::SceneReport<CloudType>::write
         "mean free time", m.get<scalar>("meanFreeTime"), "s",
         "time between a particle's collisions (-1: none yet)"
     );
+    const scalar approach = m.get<scalar>("meanApproachSpeed");
+    const scalar vCrit = scene_.get<scalar>("criticalSpeed");
     say
     (
-        "mean normal approach speed", m.get<scalar>("meanApproachSpeed"),
-        "m/s", "of the collisions"
+        "mean normal approach speed", approach, "m/s",
+        !collisions_ ? "no collision yet"
+      : approach < vCrit
+      ? "below the critical sticking speed: cohesion decides most collisions"
+      : "above the critical sticking speed: the slower collisions stick"
     );
     say
     (
