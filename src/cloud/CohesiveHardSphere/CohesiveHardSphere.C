@@ -170,6 +170,23 @@ void readSpheres
     }
 }
 
+// Compensated (Kahan) sum of mass(item) over the items: the books hold to
+// 1e-12 on any number of parcels, whatever their order
+template<class Items, class Mass>
+Foam::scalar compensatedSum(const Items& items, const Mass& mass)
+{
+    Foam::scalar sum = 0;
+    Foam::scalar carry = 0;
+    for (const auto& item : items)
+    {
+        const Foam::scalar y = mass(item) - carry;
+        const Foam::scalar t = sum + y;
+        carry = (t - sum) - y;
+        sum = t;
+    }
+    return sum;
+}
+
 } // End anonymous namespace
 
 
@@ -761,17 +778,15 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 template<class CloudType>
 Foam::scalar Foam::CohesiveHardSphere<CloudType>::cloudMass() const
 {
-    // Compensated: the books hold to 1e-12 on any number of parcels
-    scalar sum = 0;
-    scalar carry = 0;
-    for (const parcelType& p : this->owner())
-    {
-        const scalar y = p.nParticle()*p.mass() - carry;
-        const scalar t = sum + y;
-        carry = (t - sum) - y;
-        sum = t;
-    }
-    return returnReduce(sum, sumOp<scalar>());
+    return returnReduce
+    (
+        compensatedSum
+        (
+            this->owner(),
+            [](const parcelType& p) { return p.mass(); }
+        ),
+        sumOp<scalar>()
+    );
 }
 
 
@@ -1056,11 +1071,17 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     // With the debug switch on, where the step's time goes
     phaseTimer timer(debug);
 
-    const label nBefore = returnReduce(cloud.size(), sumOp<label>());
-    const scalar massBefore = cloudMass();
-    scene_.begin(nBefore, dt);
-
     gather();
+
+    // The books before the step, from the spheres just gathered (each
+    // parcel is one particle of the parcel's mass)
+    const label nBefore = returnReduce(parcels_.size(), sumOp<label>());
+    const scalar massBefore = returnReduce
+    (
+        compensatedSum(input_.spheres, [](const sphere& s) { return s.m; }),
+        sumOp<scalar>()
+    );
+    scene_.begin(nBefore, dt);
     timer.lap("gather");
 
     // Reach within the step: contact plus both particles' paths, doubled

@@ -305,7 +305,7 @@ private:
         //  injected and removed; the occupancy mended (phase: apply)
         void apply(const stepOutcome& outcome);
 
-        //- Mass of the cloud over all processors
+        //- Mass of the cloud over all processors, a particle a parcel
         scalar cloudMass() const;
 
         //- Stop when the step's parcel and mass books do not hold
