@@ -183,21 +183,24 @@ def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=Non
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None, ranks=1, velocity="fluid"):
+                 coeffs=None, ranks=1, velocity="fluid", height=None):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
     the analytic Poiseuille profile at the cell centres as the frozen flow
     (write_poiseuille), particles started with the fluid's velocity (so the
     soft sphere's sub-cycle count, set by the fastest particle, is steady
-    from the first step). Runs blockMesh."""
+    from the first step). ``height``: the channel's H [m] (caseSetup's
+    default if None). Runs blockMesh."""
     nx = max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
-    args = caseSetup.parser().parse_args(["-particles", str(n), "-velocity", velocity])
-    v0 = caseSetup.derive(args)
+    common = ["-particles", str(n), "-velocity", velocity]
+    if height:
+        common += ["-H", repr(height)]
+    v0 = caseSetup.derive(caseSetup.parser().parse_args(common))
     dt = delta_t or v0["cloudDeltaT"]
     args = caseSetup.parser().parse_args(
-        ["-particles", str(n), "-velocity", velocity, "-deltaT", repr(dt),
-         "-endTime", repr(steps * dt), "-writeInterval", repr(steps * dt)])
+        common + ["-deltaT", repr(dt), "-endTime", repr(steps * dt),
+                  "-writeInterval", repr(steps * dt)])
     v = caseSetup.derive(args)
     v["nCellsX"] = nx
     v["L"] = nx * v["dz"]

@@ -116,6 +116,22 @@ public:
     }
 };
 
+//- Whether the cloud keeps its cell occupancy. It builds it for the
+//  models that ask and then rebuilds it every step, which costs the
+//  tracking a pass over the cloud; a serial run of this model only mends
+//  it for others, so it does not ask. (A pointer to the protected member,
+//  formed in a class derived from the cloud, reads it on any cloud.)
+template<class CloudType>
+struct cellOccupancyKept
+:
+    public CloudType
+{
+    static bool kept(const CloudType& cloud)
+    {
+        return (cloud.*&cellOccupancyKept::cellOccupancyPtr_).valid();
+    }
+};
+
 } // End namespace Foam
 
 
@@ -407,7 +423,13 @@ void Foam::CohesiveHardSphere<CloudType>::gather()
     {
         checkParcel(p);
 
-        const point x(p.position());
+        const point x(positions_.position(p));
+        if (debug > 1 && x != p.position())
+        {
+            FatalErrorInFunction
+                << "tetPositions gives " << x << " for the parcel at "
+                << p.position() << exit(FatalError);
+        }
         if (!std::isfinite(magSqr(x)) || !std::isfinite(magSqr(p.U())))
         {
             FatalErrorInFunction
@@ -708,7 +730,6 @@ template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 {
     CloudType& cloud = this->owner();
-    List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
 
     forAll(o.moved, k)
     {
@@ -719,6 +740,8 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
     }
 
     injectedKeys_.clear();
+    injectedMass_.clear();
+    removedMass_.clear();
     DynamicList<parcelType*> agglomerates;
     forAll(o.agglomerates, k)
     {
@@ -730,19 +753,26 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
         );
         agglomerates.append(&p);
         injectedKeys_.append(labelPair(p.origProc(), p.origId()));
+        injectedMass_.append(p.mass());
     }
 
-    // The occupancy holds no removed parcel and every new one (as after
-    // the cloud's own injection, moved parcels keep their old cells until
-    // the cloud rebuilds it); parcels that leave for another processor
-    // make a decomposed run rebuild it
+    // The occupancy, if the cloud keeps one, holds no removed parcel and
+    // every new one (as after the cloud's own injection, moved parcels
+    // keep their old cells until the cloud rebuilds it); parcels that
+    // leave for another processor make a decomposed run rebuild it
+    const bool occupied = cellOccupancyKept<CloudType>::kept(cloud);
     for (const label i : o.removed)
     {
         parcelType& p = *parcels_[i];
-        DynamicList<parcelType*>& cellParcels = occupancy[p.cell()];
-        const label k = cellParcels.find(&p);
-        cellParcels[k] = cellParcels.last();
-        cellParcels.remove();
+        if (occupied)
+        {
+            DynamicList<parcelType*>& cellParcels =
+                cloud.cellOccupancy()[p.cell()];
+            const label k = cellParcels.find(&p);
+            cellParcels[k] = cellParcels.last();
+            cellParcels.remove();
+        }
+        removedMass_.append(p.mass());
         injector_.remove(p);
     }
 
@@ -756,6 +786,7 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 
     if (Pstream::parRun())
     {
+        List<DynamicList<parcelType*>>& occupancy = cloud.cellOccupancy();
         for (DynamicList<parcelType*>& cellParcels : occupancy)
         {
             cellParcels.clear();
@@ -765,28 +796,13 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
             occupancy[p.cell()].append(&p);
         }
     }
-    else
+    else if (occupied)
     {
         for (parcelType* pPtr : agglomerates)
         {
-            occupancy[pPtr->cell()].append(pPtr);
+            cloud.cellOccupancy()[pPtr->cell()].append(pPtr);
         }
     }
-}
-
-
-template<class CloudType>
-Foam::scalar Foam::CohesiveHardSphere<CloudType>::cloudMass() const
-{
-    return returnReduce
-    (
-        compensatedSum
-        (
-            this->owner(),
-            [](const parcelType& p) { return p.mass(); }
-        ),
-        sumOp<scalar>()
-    );
 }
 
 
@@ -800,7 +816,16 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
 {
     const CloudType& cloud = this->owner();
     const label nAfter = returnReduce(cloud.size(), sumOp<label>());
-    const scalar massAfter = cloudMass();
+    auto sum = [](const UList<scalar>& masses)
+    {
+        return returnReduce
+        (
+            compensatedSum(masses, [](const scalar m) { return m; }),
+            sumOp<scalar>()
+        );
+    };
+    const scalar massAfter =
+        (massBefore - sum(removedMass_)) + sum(injectedMass_);
 
     if
     (
@@ -972,6 +997,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     mover_(owner),
     injector_(owner, mover_),
     periods_(owner.mesh()),
+    positions_(owner.mesh()),
     il_(),
     range_(0),
     meshWalls_(),
@@ -1053,6 +1079,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     mover_(const_cast<CloudType&>(cm.owner())),
     injector_(const_cast<CloudType&>(cm.owner()), mover_),
     periods_(cm.periods_),
+    positions_(cm.owner().mesh()),
     file_(cm.file_),
     scene_(cm.owner(), law_)
 {
@@ -1070,7 +1097,6 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     // With the debug switch on, where the step's time goes
     phaseTimer timer(debug);
-
     gather();
 
     // The books before the step, from the spheres just gathered (each

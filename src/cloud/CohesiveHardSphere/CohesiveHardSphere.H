@@ -93,6 +93,7 @@ SourceFiles
 #include "cohesiveHardSphereLaw.H"
 #include "stepCollisions.H"
 #include "periodicTranslations.H"
+#include "tetPositions.H"
 #include "AgglomerateInjector.H"
 #include "ParcelMover.H"
 #include "SceneReport.H"
@@ -185,6 +186,9 @@ private:
         //- Translations onto the periodic images
         const periodicTranslations periods_;
 
+        //- The parcels' positions from their barycentric coordinates
+        const tetPositions positions_;
+
         //- Direct and referred neighbour cells, built on first need
         autoPtr<InteractionLists<parcelType>> il_;
 
@@ -233,6 +237,11 @@ private:
         //  parcels this processor injected
         DynamicList<labelPair> mergedKeys_;
         DynamicList<labelPair> injectedKeys_;
+
+        //- Masses of the parcels this processor removed and injected in
+        //  the step, as the parcels give them
+        DynamicList<scalar> removedMass_;
+        DynamicList<scalar> injectedMass_;
 
         //- Cumulative counts
         label collisions_;
@@ -305,10 +314,10 @@ private:
         //  injected and removed; the occupancy mended (phase: apply)
         void apply(const stepOutcome& outcome);
 
-        //- Mass of the cloud over all processors, a particle a parcel
-        scalar cloudMass() const;
-
-        //- Stop when the step's parcel and mass books do not hold
+        //- Stop when the step's parcel and mass books do not hold: the
+        //  parcels after against those before less the agglomerations,
+        //  the mass after (before, less the parcels removed, plus those
+        //  injected) against the mass before
         void checkBooks
         (
             const label nBefore,

@@ -19,7 +19,8 @@ Foam::stepCollisions::stepCollisions
     law_(law),
     source_(source),
     deltaT_(0),
-    nStart_(0)
+    nStart_(0),
+    gridU_(Zero)
 {}
 
 
@@ -85,8 +86,10 @@ Foam::boundBox Foam::stepCollisions::pathBox
     const scalar t
 ) const
 {
-    const point x0(positionAt(i, t));
-    const point x1(positionAt(i, deltaT_));
+    // In the frame moving at gridU_: contact is frame-independent, and
+    // spheres that move together sweep short boxes there
+    const point x0(positionAt(i, t) - gridU_*t);
+    const point x1(positionAt(i, deltaT_) - gridU_*deltaT_);
     const scalar r = spheres_[i].r;
     const vector rr(r, r, r);
     return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
@@ -421,6 +424,14 @@ void Foam::stepCollisions::run
     }
     parents_.clear();
     parents_.setSize(n, labelPair(-1, -1));
+
+    // The grid's frame: the spheres' mean velocity
+    gridU_ = Zero;
+    for (const sphere& s : spheres_)
+    {
+        gridU_ += s.U;
+    }
+    gridU_ /= max(n, label(1));
 
     // The grid's items: the given spheres, then their images
     items_.clear();

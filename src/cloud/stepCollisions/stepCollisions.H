@@ -22,7 +22,9 @@ Description
     far the spheres move per step.
 
     Candidates come from a sweptBoxGrid of the boxes the spheres sweep in
-    the step; a sphere whose path changes adds its new box, so a path bent
+    the step, in the frame that moves at their mean velocity (spheres that
+    travel together sweep short boxes there; a contact is the same in any
+    frame); a sphere whose path changes adds its new box, so a path bent
     by a collision meets every sphere it can reach.
 
     Positions are kept in frames: an image (index, shift) of a sphere is the
@@ -176,6 +178,9 @@ private:
         //- Number of spheres given at the start
         label nStart_;
 
+        //- Velocity of the frame in which the grid holds the swept boxes
+        vector gridU_;
+
         //- Boxes the given spheres and their images sweep
         DynamicList<boundBox> startBoxes_;
 
@@ -238,7 +243,8 @@ private:
         //- Follow successors to the live sphere, adding their shifts
         void resolve(label& i, vector& shift) const;
 
-        //- Box that sphere i sweeps from time t to the end of the step
+        //- Box that sphere i sweeps from time t to the end of the step, in
+        //  the grid's frame
         boundBox pathBox(const label i, const scalar t) const;
 
 

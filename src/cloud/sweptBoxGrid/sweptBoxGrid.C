@@ -91,7 +91,7 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
     scalar binSize = max(2*sumSide/nGiven, VSMALL);
 
     // Bins in each direction for a bin size, one in directions of no extent
-    const scalar maxBins = 4*scalar(nGiven) + 8;
+    const scalar maxBins = scalar(nGiven) + 8;
     const vector span(all.span());
     auto binsFor = [&span, maxBins](const scalar h)
     {
@@ -103,7 +103,8 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
         return n;
     };
 
-    // Grow the bins until there are at most four per box, scaling by the
+    // Grow the bins until there are at most as many as boxes (more, in a
+    // dilute scene, cost cache misses and find no more pairs), scaling by the
     // excess in the directions that have more than one bin
     for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
     {

@@ -17,7 +17,7 @@ Description
     (counting sort, linear in their number); boxes of paths that change
     within the step are added later, each into a list of its own bins.
     The bin size follows the boxes (twice their mean largest side), and is
-    enlarged when the bins would outnumber four per box, so that memory and
+    enlarged when the bins would outnumber the boxes, so that memory and
     time stay linear in the number of spheres for any spread of the
     particles. A dimension the boxes do not extend in (the normal of a 2-D
     case) has one bin. Boxes that reach outside the grid fall into its edge

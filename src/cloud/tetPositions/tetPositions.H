@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::tetPositions
+
+Description
+    Cartesian positions of particles on a static mesh from their barycentric
+    coordinates, the same to the bit as particle::position(), at a fraction
+    of its cost: each face's points are kept in the order of its tet
+    decomposition (from the face's base point), so that a particle's tet is
+    three reads instead of the face, its base point, a modulo and its owner
+    cell looked up for every particle. On a moving mesh, or one whose
+    topology changes, particle::position() itself.
+
+SourceFiles
+    tetPositions.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef tetPositions_H
+#define tetPositions_H
+
+#include "particle.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class tetPositions Declaration
+\*---------------------------------------------------------------------------*/
+
+class tetPositions
+{
+    // Private data
+
+        const polyMesh& mesh_;
+
+        //- Points of face f from its tet base point, the base point again
+        //  at the end: facePoints_[faceStart_[f] .. faceStart_[f + 1])
+        labelList faceStart_;
+        labelList facePoints_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a mesh
+        explicit tetPositions(const polyMesh& mesh);
+
+
+    // Member Functions
+
+        //- Position of particle p
+        point position(const particle& p) const
+        {
+            if (mesh_.moving() || mesh_.topoChanging())
+            {
+                return p.position();
+            }
+
+            const label* pts = &facePoints_[faceStart_[p.tetFace()]];
+            const label t = p.tetPt();
+            const bool owned = mesh_.faceOwner()[p.tetFace()] == p.cell();
+
+            // The tet's vertices as particle::stationaryTetGeometry has them
+            const point& centre = mesh_.cellCentres()[p.cell()];
+            const point& base = mesh_.points()[pts[0]];
+            const point& vertex1 = mesh_.points()[pts[owned ? t : t + 1]];
+            const point& vertex2 = mesh_.points()[pts[owned ? t + 1 : t]];
+            const barycentric& c = p.coordinates();
+
+            // barycentricTensor & barycentric, term by term in its order
+            return point
+            (
+                centre.x()*c.a() + base.x()*c.b()
+              + vertex1.x()*c.c() + vertex2.x()*c.d(),
+                centre.y()*c.a() + base.y()*c.b()
+              + vertex1.y()*c.c() + vertex2.y()*c.d(),
+                centre.z()*c.a() + base.z()*c.b()
+              + vertex1.z()*c.c() + vertex2.z()*c.d()
+            );
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
