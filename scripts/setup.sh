@@ -5,7 +5,7 @@
 #   - takes headers and wmake from Debian's own source package of the same
 #     version (OpenFOAM itself is never built);
 #   - builds wmake's tools, the library libcohesiveHardSphere.so and the
-#     project's applications into platforms/ inside the repository.
+#     project's applications (and test applications) into platforms/.
 # Running it again skips what is done; wmake rebuilds only what changed.
 # Usage: scripts/setup.sh            (as root, or with sudo available)
 set -euo pipefail
@@ -148,9 +148,11 @@ mkdir -p "$FOAM_USER_LIBBIN" "$FOAM_USER_APPBIN"
 say "building the library (wmake libso)"
 (cd "$top" && wmake -s libso) || die "building libcohesiveHardSphere.so failed"
 shopt -s nullglob
-for app in "$top"/src/applications/*/Make; do
+# The applications, and the test applications of applications/test
+for app in "$top"/src/applications/*/Make "$top"/src/applications/test/*/Make; do
     app=${app%/Make}
-    say "building ${app##*/}"
-    (cd "$app" && wmake -s) || die "building ${app##*/} failed"
+    name=${app#"$top"/src/applications/}
+    say "building $name"
+    (cd "$app" && wmake -s) || die "building $name failed"
 done
 say "done: source scripts/env.sh for a shell with OpenFOAM and this project"

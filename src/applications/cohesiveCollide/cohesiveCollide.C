@@ -40,41 +40,19 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "IFstream.H"
 #include "cohesiveHardSphereLaw.H"
 #include "mathematicalConstants.H"
+#include "applicationIO.H"
 
 #include <iostream>
-#include <sstream>
-#include <iomanip>
 
 using namespace Foam;
+using namespace Foam::applicationIO;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
-
-std::string number(const scalar x)
-{
-    std::ostringstream os;
-    os << std::setprecision(17) << x;
-    return os.str();
-}
-
-
-std::string array(const vector& v)
-{
-    return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
-}
-
-
-std::string quoted(const std::string& s)
-{
-    return "\"" + s + "\"";
-}
-
 
 //- A positive entry of one pair
 scalar positive(const dictionary& pairDict, const word& key, const label pairi)
@@ -136,24 +114,10 @@ int main(int argc, char *argv[])
         " for an agglomerate d, x, U, omega."
     );
     argList::addArgument("dictFile", "The dictionary file of coefficients and pairs");
-    argList::noBanner();
-    argList::noParallel();
-    argList::noJobInfo();
-    argList::noFunctionObjects();
-    argList::noLibs();
-    argList::noCheckProcessorDirectories();
+    applicationIO::noCase();
 
     argList args(argc, argv);
-
-    const fileName dictFile(args[1]);
-    IFstream is(dictFile);
-    if (!is.good())
-    {
-        FatalErrorInFunction
-            << "Cannot read the dictionary file " << dictFile << nl
-            << exit(FatalError);
-    }
-    const dictionary dict(is);
+    const dictionary dict(applicationIO::readDictFile(args));
 
     const cohesiveHardSphereLaw law
     (

@@ -19,7 +19,8 @@ Foam::stepCollisions::stepCollisions
     law_(law),
     source_(source),
     deltaT_(0),
-    nStart_(0)
+    nStart_(0),
+    log_(nullptr)
 {}
 
 
@@ -284,6 +285,10 @@ void Foam::stepCollisions::collidePair(const event& ev)
     const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
 
     ++counts_.collisions;
+    if (log_)
+    {
+        log_->events.append(eventRecord{t, a, b, -1, result.agglomerated});
+    }
     counts_.approachSpeed +=
         max((p1.U - p2.U) & cohesiveHardSphereLaw::normal(p1, p2), scalar(0));
     counts_.repeats += result.repeats;
@@ -372,6 +377,10 @@ void Foam::stepCollisions::collideWall(const event& ev)
     ++version_[a];
     ++nCollided_[a];
     ++counts_.wallCollisions;
+    if (log_)
+    {
+        log_->events.append(eventRecord{t, a, -1, ev.wall, false});
+    }
 
     queueAll(a, t);
 }
@@ -391,6 +400,11 @@ void Foam::stepCollisions::run
     deltaT_ = deltaT;
     nStart_ = n;
     counts_ = counts();
+    if (log_)
+    {
+        log_->events.clear();
+        log_->candidates.clear();
+    }
 
     spheres_.swap(start);
     key_.swap(keys);
@@ -449,6 +463,10 @@ void Foam::stepCollisions::run
             const image& b = items_[q];
             if (p < nStart_ && b.index != p)
             {
+                if (log_)
+                {
+                    log_->candidates.append(candidate{p, b.index, b.shift});
+                }
                 queuePair(p, b.index, b.shift, 0);
             }
         }

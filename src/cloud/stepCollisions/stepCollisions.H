@@ -49,6 +49,10 @@ Description
     sphere collides more than maxCollisionsPerSphere times in a step: the
     cap bounds the cost of an inelastic collapse and is counted.
 
+    For tests, logTo() records each step's collisions in order and the
+    pairs the broad phase offers at the start (Test-stepCollisions); off by
+    default.
+
 SourceFiles
     stepCollisions.C
 
@@ -131,6 +135,33 @@ public:
 
             //- Sum of the collisions' normal approach speeds n.G0 [m/s]
             scalar approachSpeed = 0;
+        };
+
+        //- One collision of the step, as logged
+        struct eventRecord
+        {
+            scalar time;
+            label a;
+            label b;                // -1 for a wall
+            label wall;             // -1 for a pair
+            bool agglomerated;
+        };
+
+        //- A pair the broad phase offered at the start: a with b seen at
+        //  x_b + shift
+        struct candidate
+        {
+            label a;
+            label b;
+            vector shift;
+        };
+
+        //- What a step did, for tests (logTo): its collisions in order
+        //  and the start's candidate pairs
+        struct stepLog
+        {
+            DynamicList<eventRecord> events;
+            DynamicList<candidate> candidates;
         };
 
 
@@ -225,6 +256,9 @@ private:
 
         //- Counts of the step's events
         counts counts_;
+
+        //- Where the steps are logged (nullptr: not logged)
+        stepLog* log_;
 
 
     // Private Member Functions
@@ -352,6 +386,13 @@ public:
             DynamicList<labelPair>& keys,
             const UList<image>& images
         );
+
+        //- Log the following steps in log (nullptr, the default: none);
+        //  each run() clears it first
+        void logTo(stepLog* log)
+        {
+            log_ = log;
+        }
 
         //- Number of spheres: given ones first, then those made in the step
         label size() const
