@@ -29,10 +29,11 @@ PAPER_COEFFS = {
 
 
 class CalculatorError(RuntimeError):
-    """cohesiveCollide stopped with an error; its message is in stderr."""
+    """cohesiveCollide (or another of the project's applications) stopped
+    with an error; its message is in stderr."""
 
-    def __init__(self, returncode, stderr):
-        super().__init__(f"cohesiveCollide exited {returncode}:\n{stderr}")
+    def __init__(self, returncode, stderr, app="cohesiveCollide"):
+        super().__init__(f"{app} exited {returncode}:\n{stderr}")
         self.returncode = returncode
         self.stderr = stderr
 
@@ -77,41 +78,46 @@ def pair_at_contact(d1, d2, n, U1, U2, omega1=(0, 0, 0), omega2=(0, 0, 0),
     }
 
 
-def executable():
-    exe = shutil.which("cohesiveCollide")
+def executable(app="cohesiveCollide"):
+    exe = shutil.which(app)
     if exe is None:
         raise FileNotFoundError(
-            "cohesiveCollide is not on PATH: run scripts/setup.sh, then "
+            f"{app} is not on PATH: run scripts/setup.sh, then "
             "'source scripts/env.sh'")
     return exe
 
 
+def foam_list(name, entries):
+    """A list of dictionaries called name, in OpenFOAM dictionary syntax."""
+    body = [name, "("]
+    for entry in entries:
+        body += ["    {", foam_dict(entry, "        "), "    }"]
+    body.append(");")
+    return "\n".join(body)
+
+
 def dictionary_text(coeffs, pairs):
     """The calculator's input file: coefficients and pairs."""
-    body = [foam_dict({"cohesiveHardSphereCoeffs": coeffs}), "pairs", "("]
-    for p in pairs:
-        body.append("    {")
-        body.append(foam_dict(p, "        "))
-        body.append("    }")
-    body.append(");")
-    return "\n".join(body) + "\n"
+    return foam_dict({"cohesiveHardSphereCoeffs": coeffs}) + "\n" \
+        + foam_list("pairs", pairs) + "\n"
 
 
-def run_text(text, log=False):
-    """Run the calculator on a dictionary file's text; a list of results,
-    and with log=True also the text it wrote besides them."""
+def run_text(text, log=False, app="cohesiveCollide", options=()):
+    """Run the calculator (or another application that takes a dictionary
+    file and writes JSON lines) on a dictionary file's text; a list of
+    results, and with log=True also the text it wrote besides them."""
     with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "pairs.dict")
+        path = os.path.join(tmp, "input.dict")
         with open(path, "w") as fh:
             fh.write(text)
-        proc = subprocess.run([executable(), path], cwd=tmp,
+        proc = subprocess.run([executable(app), path, *options], cwd=tmp,
                               capture_output=True, text=True)
     if proc.returncode != 0:
-        raise CalculatorError(proc.returncode, proc.stderr + proc.stdout)
+        raise CalculatorError(proc.returncode, proc.stderr + proc.stdout, app)
     results = [json.loads(line) for line in proc.stdout.splitlines()
                if line.startswith("{")]
     for r in results:
-        for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega"):
+        for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega", "shift"):
             if key in r:
                 r[key] = np.array(r[key])
     if log:

@@ -6,14 +6,15 @@ sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
 sys.path.insert(0, HERE)
 
 # The fast tier (`bash scripts/test.sh -m fast`, about a minute): the law
-# through the calculator, its inputs and the theory; tests that run an
-# OpenFOAM case (test_cloud, test_parallel, ...) are in the full suite only
+# through the calculator, its inputs, the theory and the scheduler on its own;
+# tests that run an OpenFOAM case (test_cloud, test_parallel, ...) are in the
+# full suite only
 FAST_MODULES = {"test_law", "test_inputs", "test_hertz_dmt", "test_regime_map",
-                "test_setup", "test_single_contact"}
+                "test_setup", "test_single_contact", "test_scheduler"}
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "fast: the calculator, law and theory tests, "
+    config.addinivalue_line("markers", "fast: the calculator, law, theory and scheduler tests, "
                             "no OpenFOAM case run (bash scripts/test.sh -m fast)")
 
 

@@ -75,11 +75,13 @@ def one_exchange(coeffs, s1, s2, n):
 
 
 def agglomerate(coeffs, s1, s2, n):
-    """Eqs. 22-27, with the contact geometry of Eq. 24."""
+    """Eqs. 22-27. Eq. 24's centre x1 + a1 n, a1 = (r1 + r2) m2/M, is the
+    centre of mass at contact; the centre of mass also for a pair that
+    overlaps (the scheduler collides such pairs at once)."""
     M = s1.m + s2.m
     mEff = s1.m * s2.m / M
-    a1 = (s1.r + s2.r) * s2.m / M
-    a2 = (s1.r + s2.r) * s1.m / M
+    a1 = np.linalg.norm(s2.x - s1.x) * s2.m / M
+    a2 = np.linalg.norm(s2.x - s1.x) * s1.m / M
     x = s1.x + a1 * n
     U = (s1.m * s1.U + s2.m * s2.U) / M
     M1 = np.cross(-a1 * n, s1.m * s1.U) + s1.I * s1.omega
