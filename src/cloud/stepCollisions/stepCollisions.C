@@ -20,7 +20,8 @@ Foam::stepCollisions::stepCollisions
     source_(source),
     deltaT_(0),
     nStart_(0),
-    gridU_(Zero)
+    gridU_(Zero),
+    log_(nullptr)
 {}
 
 
@@ -287,6 +288,10 @@ void Foam::stepCollisions::collidePair(const event& ev)
     const cohesiveHardSphereLaw::outcome result(law_.collide(p1, p2));
 
     ++counts_.collisions;
+    if (log_)
+    {
+        log_->events.append(eventRecord{t, a, b, -1, result.agglomerated});
+    }
     counts_.approachSpeed +=
         max((p1.U - p2.U) & cohesiveHardSphereLaw::normal(p1, p2), scalar(0));
     counts_.repeats += result.repeats;
@@ -375,6 +380,10 @@ void Foam::stepCollisions::collideWall(const event& ev)
     ++version_[a];
     ++nCollided_[a];
     ++counts_.wallCollisions;
+    if (log_)
+    {
+        log_->events.append(eventRecord{t, a, -1, ev.wall, false});
+    }
 
     queueAll(a, t);
 }
@@ -394,6 +403,11 @@ void Foam::stepCollisions::run
     deltaT_ = deltaT;
     nStart_ = n;
     counts_ = counts();
+    if (log_)
+    {
+        log_->events.clear();
+        log_->candidates.clear();
+    }
 
     spheres_.swap(start);
     key_.swap(keys);
@@ -460,6 +474,10 @@ void Foam::stepCollisions::run
             const image& b = items_[q];
             if (p < nStart_ && b.index != p)
             {
+                if (log_)
+                {
+                    log_->candidates.append(candidate{p, b.index, b.shift});
+                }
                 queuePair(p, b.index, b.shift, 0);
             }
         }
