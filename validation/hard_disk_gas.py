@@ -21,10 +21,10 @@ in 0/lagrangian/kinematicCloud/, in the pre-v1706 "positions" format
 reads, and 0/uniform/lagrangian/kinematicCloud/cloudProperties carries the
 particle count (so that parcels made later, e.g. agglomerates, get new
 origIds). That way the parcels are exactly at the given positions with the
-given velocities at t = 0. (An injection model would do worse in v1912: a
-parcel injected in a step is moved over that step twice, once when injected
-and once with the cloud, so it starts at x0 + U deltaT, which can overlap
-pairs; KinematicLookupTableInjection also spreads its parcels over the
+given velocities at t = 0. (v1912's injection moves a parcel injected in a
+step over that step twice, once when injected and once with the cloud;
+cohesiveHardSphere undoes the second move, which other collision models
+do not, and KinematicLookupTableInjection spreads its parcels over the
 injection interval.)
 
     import hard_disk_gas as hdg

@@ -393,6 +393,66 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 
 
 template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::markParticleIds()
+{
+    idMark_ = 0;
+    idMark_[Pstream::myProcNo()] = particle::particleCount_;
+    Pstream::gatherList(idMark_);
+    Pstream::scatterList(idMark_);
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::undoInjectionMove(const scalar dt)
+{
+    // v1912's injection moves a new parcel from the injection point over
+    // the rest of the step (dt_inj, counted in its age), and the cloud's
+    // motion then moves it the whole step again (age dt_inj + dt). New:
+    // an origId beyond its processor's counter at the previous step. Also
+    // moved by the injection: older than dt, which tells injected parcels
+    // from those a case's first step reads (age 0 in the file; their ids
+    // may start at the counter when the case has no uniform properties).
+    bool moved = false;
+    for (parcelType& p : this->owner())
+    {
+        if
+        (
+            p.origId() >= idMark_[p.origProc()]
+         && p.age() > dt*(1 + 1e-9)
+        )
+        {
+            mover_.add(p, -p.U()*dt);
+            p.age() -= dt;
+            moved = true;
+        }
+    }
+
+    if (returnReduce(moved, orOp<bool>()))
+    {
+        const label stopped = mover_.move();
+        if (stopped)
+        {
+            WarningInFunction
+                << stopped << " injected particles met a boundary while moved"
+                << " back by the step the cloud moved them after their"
+                << " injection, and stopped there" << endl;
+        }
+        // The collisions' removals look parcels up in their cells
+        List<DynamicList<parcelType*>>& occupancy =
+            this->owner().cellOccupancy();
+        for (DynamicList<parcelType*>& cellParcels : occupancy)
+        {
+            cellParcels.clear();
+        }
+        for (parcelType& p : this->owner())
+        {
+            occupancy[p.cell()].append(&p);
+        }
+    }
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::gather()
 {
     CloudType& cloud = this->owner();
@@ -991,6 +1051,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     outcomes_(Pstream::nProcs()),
     mergedKeys_(),
     injectedKeys_(),
+    idMark_(Pstream::nProcs(), 0),
     collisions_(0),
     bounces_(0),
     agglomerations_(0),
@@ -1015,6 +1076,10 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("wallCollisions", wallCollisions_);
 
     collectMeshWalls();
+
+    // Before the cloud reads its parcels: a restart's counter, read with
+    // the cloud's uniform properties, or zero
+    markParticleIds();
 
     if (Pstream::parRun())
     {
@@ -1071,6 +1136,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     // With the debug switch on, where the step's time goes
     phaseTimer timer(debug);
 
+    undoInjectionMove(dt);
     gather();
 
     // The books before the step, from the spheres just gathered (each
@@ -1152,6 +1218,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     checkBooks(nBefore, massBefore, counts.agglomerations);
     writeCounts(counts);
+    markParticleIds();
 
     scene_.step(counts, nBefore, dt);
     const Time& time = cloud.db().time();

@@ -19,7 +19,10 @@ Description
     After each step's linear track, every contact of the step is found and
     collided in time order (stepCollisions) by the cohesiveHardSphereLaw:
     - each particle is taken to have moved in a straight line at its
-      velocity over the step, from x - U dt to x;
+      velocity over the step, from x - U dt to x; a parcel injected in the
+      step, which v1912 moves in its injection and again with the cloud,
+      is first moved back by that second move (undoInjectionMove), so that
+      its path too is the step's;
     - candidates are the particles whose swept paths can meet
       (sweptBoxGrid); OpenFOAM's InteractionLists, built for a range of
       twice the largest radius plus four times the largest displacement per
@@ -234,6 +237,10 @@ private:
         DynamicList<labelPair> mergedKeys_;
         DynamicList<labelPair> injectedKeys_;
 
+        //- Each processor's particle counter (particle::particleCount_) at
+        //  the end of the previous step: parcels of a higher origId are new
+        labelList idMark_;
+
         //- Cumulative counts
         label collisions_;
         label bounces_;
@@ -278,6 +285,14 @@ private:
             const List<stepCollisions::wallFace>& walls,
             const labelListList& cellWalls
         );
+
+        //- Move the parcels injected in this step back by the cloud's
+        //  move after their injection's (U dt), to where their injection
+        //  alone took them, with their age
+        void undoInjectionMove(const scalar dt);
+
+        //- Remember each processor's particle counter (idMark_)
+        void markParticleIds();
 
         //- This processor's particles as spheres at the start of their
         //  paths (phase: gather)
