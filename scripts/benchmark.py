@@ -15,9 +15,11 @@ Parts (--part, default all):
   (ExecutionTime, its CPU time, differences over the timed steps: mesh
   reading, injection and the first steps left out) and its ratio to none,
   collisions, agglomerations, peak memory: benchmark.csv;
-- accuracy: error in collision count and agglomerated fraction against cost
-  (CPU seconds per simulated second), the hard sphere at growing time steps,
-  the soft sphere at growing resolution: accuracy.csv, accuracy.png;
+- accuracy: error in collisions, agglomerated fraction and agglomerate sizes
+  against cost (CPU seconds per simulated second) of the hard sphere
+  (hamakerContact, hertzDMT) and the softened soft spheres, against
+  pairCollision with pairModel hertzDMT at the particles' 70 GPa, resolved,
+  over several initial gases: accuracy.csv, accuracy_runs.csv, accuracy.png;
 - stability: where each method breaks (stability_*.csv and .png).
 
     source scripts/env.sh
@@ -139,15 +141,18 @@ def _tiles(count):
 
 
 def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=None,
-             phi=0.2, u_scale=0.05, seed=1, base=2000, coeffs=None, soft=None):
+             phi=0.2, u_scale=0.05, seed=1, base=2000, coeffs=None, soft=None,
+             young=E_HARD):
     """The periodic hard-disk gas (validation/hard_disk_gas.py) of n particles,
     the channel's spheres, at area fraction phi. Above ``base`` particles the
     box is a tx x ty tiling of the base box's random positions (apart
     across the tiles' faces, as the base box is periodic) with velocities
     drawn anew for all, so that the number density and the statistics are
     those of the base gas. ``model``: none, cohesiveHardSphere (``coeffs``,
-    default the channel's with cohesion) or pairCollision (calibrated,
-    ``resolution``; ``soft`` a dict of alpha/gamma to override)."""
+    default the channel's with cohesion), pairCollision (calibrated,
+    ``resolution``; ``soft`` a dict of alpha/gamma to override) or
+    pairHertzDMT (pairCollision with pairModel hertzDMT at Young's modulus
+    ``young``, the adhesion rescaled to keep its critical speed)."""
     base = min(base, n)
     if n % base:
         raise ValueError("n = %d is not a multiple of %d" % (n, base))
@@ -174,6 +179,9 @@ def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=Non
     elif model == "pairCollision":
         text = with_contact_counter(with_young(text, E_SOFT))
         text = hdg.use_collision_model(directory, text, soft_block(cal, resolution, **(soft or {})))
+    elif model == "pairHertzDMT":
+        text = with_contact_counter(with_young(text, young))
+        text = hdg.use_collision_model(directory, text, hertz_dmt_block(young, resolution))
     elif model != "none":
         raise ValueError("unknown model %s" % model)
     with open(props, "w") as fh:
@@ -258,16 +266,18 @@ def write_poiseuille(directory, nx, ny, dy, Umean):
                  "    frontAndBack { type empty; }\n}\n" + caseSetup.FOOTER)
 
 
-def pair_case(directory, speed, cal, gamma=None, resolution=12):
+def pair_case(directory, speed, cal, gamma=None, resolution=12, young=None):
     """Two of the channel's spheres head-on under pairCollision with the
     contactCounter: a gas box of 2 (area fraction 0.001, about 40 d wide),
     centres 2 d apart along x, approaching at ``speed`` (each at half),
     in contact after about d/speed; 4 d/speed long, so they cannot meet
-    again across the periodic box."""
+    again across the periodic box. pairSpringSliderDashpot, or with
+    ``young`` pairModel hertzDMT at that modulus (adhesion rescaled)."""
     t_end = 4 * D / speed
-    case = gas_case(directory, 2, "pairCollision", cal, resolution=resolution,
-                    steps=100, delta_t=t_end / 100, phi=0.001, u_scale=speed,
-                    soft=None if gamma is None else {"gamma": gamma})
+    case = gas_case(directory, 2, "pairCollision" if young is None else "pairHertzDMT", cal,
+                    resolution=resolution, steps=100, delta_t=t_end / 100, phi=0.001,
+                    u_scale=speed, soft=None if gamma is None else {"gamma": gamma},
+                    young=young)
     L = case["L"][0]
     x = np.array([[L / 2 - D, L / 2, 0.0], [L / 2 + D, L / 2, 0.0]])
     lz = L / max(3, int(L // (2.5 * D)))
@@ -367,7 +377,7 @@ def counts(directory, model):
     if model == "cohesiveHardSphere":
         c = plotCollisions.read_collisions(directory)
         return int(c["collisions"][-1]), int(c["agglomerations"][-1])
-    if model == "pairCollision":
+    if model in ("pairCollision", "pairHertzDMT"):
         c = read_contacts(directory)
         return int(c["onsets"][-1]), int(c["open"][-1])
     return 0, 0
@@ -589,102 +599,321 @@ def _clean_fields(directory):
             pass
 
 
-# ---- accuracy against cost -------------------------------------------------
+# ---- accuracy against a resolved reference ---------------------------------
 
-def gas_outcome(case, model):
-    """Collisions, agglomerated fraction and CPU seconds per simulated second
-    of a finished gas run (the first step, with the start-up, left out)."""
+# The reference: pairCollision with pairModel hertzDMT at the particles' real
+# modulus, resolved (collisionResolutionSteps ACC_RESOLUTION, checked at half
+# and twice that); the gas of the table, 1000 particles, ACC_SEEDS initial
+# gases
+ACC_N = 1000
+ACC_RESOLUTION = 5
+ACC_SEEDS = (1, 2, 3, 4, 5, 6)
+ACC_T = 0.1e-3
+ACC_SOFT_E = (1e6, 1e8, 1e10)
+ACC_SIZES = ("2", "3", "4+")
+
+
+def rescaled_hamaker(E, A=1e-19):
+    """The Hamaker constant that gives a Hertz-DMT contact of modulus E the
+    critical speed it has at E_HARD with A: with delta0 = (F/K)^(2/3) and
+    V = sqrt(F delta0/m*), the reduced contact depends on alpha alone and
+    v_crit ~ V ~ F^(5/6) K^(-1/3), K ~ E*, so F ~ A must go as E^(2/5)."""
+    return A * (E / E_HARD) ** 0.4
+
+
+def hertz_dmt_block(E, resolution, mu=FRICTION):
+    """pairCollision with pairModel hertzDMT (e, mu, the Hamaker constant
+    rescaled to E) and a wall model that never sets the sub-cycles (the gas
+    has no walls)."""
+    return """collisionModel pairCollision;
+
+    pairCollisionCoeffs
+    {
+        maxInteractionDistance  %(d)r;
+        writeReferredParticleCloud no;
+        pairModel       hertzDMT;
+        hertzDMTCoeffs
+        {
+            e                   %(e)r;
+            mu                  %(mu)r;
+            A                   %(A)r;
+            Dc                  2e-10;
+            collisionResolutionSteps %(res)r;
+            useEquivalentSize   no;
+        }
+        wallModel       wallSpringSliderDashpot;
+        wallSpringSliderDashpotCoeffs
+        {
+            useEquivalentSize   no;
+            collisionResolutionSteps 1;
+            youngsModulus       1e3;
+            poissonsRatio       %(nu)r;
+            alpha               0;
+            b                   1.5;
+            mu                  0;
+            cohesionEnergyDensity 0;
+        }
+    }
+""" % {"d": D, "e": RESTITUTION, "mu": float(mu), "A": rescaled_hamaker(E),
+       "res": float(resolution), "nu": NU_P}
+
+
+def bound_energy(model, young=None, cal=None):
+    """The normal energy of a touching pair of the gas's spheres under a
+    soft-sphere model, from its overlap delta and approach speed vn
+    (arrays): kinetic, elastic, less the adhesion's work. Below zero the
+    pair is bound: damping only takes energy away, so it cannot leave (the
+    criterion of soft_sphere and resolvedContact). hertzDMT: the constant
+    DMT pull F (A rescaled to ``young``); pairSpringSliderDashpot: its
+    cohesionEnergyDensity gamma over the intersection circle,
+    pi/4 (2 d delta - delta^2), whose work is gamma pi/4 (d delta^2 - delta^3/3)."""
+    m_eff = 0.5 * RHO * math.pi * D ** 3 / 6
+    r_eff = D / 4
+    E_eff = (young or E_SOFT) / (2 * (1 - NU_P ** 2))
+    K = 4.0 / 3.0 * E_eff * math.sqrt(r_eff)
+    if model == "pairHertzDMT":
+        F = rescaled_hamaker(young) * r_eff / (6 * 2e-10 ** 2)
+        return lambda delta, vn: 0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5 - F * delta
+    gamma = cal["gamma"]
+    return lambda delta, vn: (0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5
+                              - gamma * math.pi / 4 * (D * delta ** 2 - delta ** 3 / 3))
+
+
+def clusters(directory, model, box, energy=None):
+    """Primary particles per agglomerate or single particle at the end of a
+    run: the hard sphere's parcels by their volume (an agglomerate is one
+    sphere of the summed volume), the soft sphere's by the connected groups
+    of bound pairs: touching (centres closer than d, minimum image in the
+    periodic box of sides ``box``) with ``energy`` (bound_energy) below
+    zero, so that pairs in the middle of a bounce are not agglomerates."""
+    c = fl.read_cloud(directory, _last_time(directory))
+    if model == "cohesiveHardSphere":
+        return np.rint((c["d"] / D) ** 3).astype(int)
+    x = c["positions"][:, :2]
+    U = c["U"][:, :2]
+    L = np.asarray(box, float)
+    root = np.arange(len(x))
+
+    def find(i):
+        while root[i] != i:
+            root[i] = root[root[i]]
+            i = root[i]
+        return i
+    for i in range(len(x) - 1):
+        dx = x[i + 1:] - x[i]
+        dx -= L * np.round(dx / L)
+        dist = np.sqrt(np.einsum("ij,ij->i", dx, dx))
+        near = np.nonzero(dist < D)[0]
+        if energy is not None and len(near):
+            vn = np.einsum("ij,ij->i", U[i + 1:][near] - U[i], dx[near]) / dist[near]
+            near = near[energy(D - dist[near], vn) < 0]
+        for j in near + i + 1:
+            root[find(i)] = find(j)
+    return np.unique([find(i) for i in range(len(x))], return_counts=True)[1]
+
+
+def size_distribution(sizes):
+    """Share of the agglomerates (2 or more primaries) with 2, 3 and 4 or
+    more primaries."""
+    sizes = np.asarray(sizes)
+    agg = sizes[sizes > 1]
+    if not len(agg):
+        return np.zeros(3)
+    return np.array([np.mean(agg == 2), np.mean(agg == 3), np.mean(agg >= 4)])
+
+
+def accuracy_outcome(case, model, box, energy=None):
+    """Collisions, agglomerations (primaries less agglomerates and singles:
+    the hard sphere's count; for the soft sphere its bound pairs less
+    closed loops), agglomerated fraction, size distribution and CPU s per
+    simulated s (the first step, with the start-up, left out) of a run."""
     log = case["log"]
-    coll, agg = counts(case["directory"], model)
+    coll = counts(case["directory"], model)[0]
+    sizes = clusters(case["directory"], model, box, energy)
+    agg = int(sizes.sum() - len(sizes))
     cost = (log[-1]["exec"] - log[0]["exec"]) / (log[-1]["time"] - log[0]["time"])
-    return {"collisions": coll, "agglomerations": agg,
-            "fraction": agg / coll if coll else float("nan"), "cost": cost,
-            "subCycles": log[-1]["subCycles"], "steps": len(log)}
+    dist = size_distribution(sizes)
+    row = {"collisions": coll, "agglomerations": agg,
+           "fraction": agg / coll if coll else float("nan"), "cost": cost,
+           "subCycles": log[-1]["subCycles"], "steps": len(log)}
+    row.update(("share" + k, v) for k, v in zip(ACC_SIZES, dist))
+    return row
+
+
+def accuracy_candidates(quick):
+    """(name, label, model, gas_case arguments) of every candidate."""
+    paper = hard_coeffs()
+    dmt = hard_coeffs(cohesion="hertzDMT")
+    out = [("hardHamaker", "hard sphere, hamakerContact (the paper)", "cohesiveHardSphere",
+            {"coeffs": paper}),
+           ("hardHertzDMT", "hard sphere, hertzDMT", "cohesiveHardSphere", {"coeffs": dmt})]
+    for E in ACC_SOFT_E[:2] if quick else ACC_SOFT_E:
+        out.append(("pairHertzDMT_%g" % E, "pairCollision hertzDMT, E = %g Pa" % E,
+                    "pairHertzDMT", {"young": E, "resolution": ACC_RESOLUTION}))
+    out.append(("pairSSD", "pairCollision pairSpringSliderDashpot, E = 1e6 Pa (calibrated)",
+                "pairCollision", {"resolution": 4}))
+    return out
 
 
 def part_accuracy(out, quick, cal):
-    """Error against cost on two small scenes, each over one simulated time:
-
-    - gas: the cohesive gas (area fraction 0.2, u_scale 5 cm/s, so that the
-      normal approach speeds straddle the critical 5.2 cm/s), 500 (quick)
-      or 1000 particles, 0.8 or 1.6 ms; the hard sphere at deltaT = 0.25 to
-      32 x 4e-6 s (0.005 to 0.64 diameters per step at u_scale), the soft
-      sphere at deltaT 4e-6 s and collisionResolutionSteps 1 to 32 (fewer
-      points with --quick);
-    - channel: 2000 particles started with the fluid's velocity, 0.5 or
-      1 ms; the hard sphere at 0.25 to 8 x its 3.6e-6 s, the soft sphere at
-      its 3.6e-6 s and resolution 1 to 8 (quick: 0.5 to 4 x, 1 and 2).
-
-    References: the hard sphere's smallest step, the soft sphere's largest
-    resolution; each model's error is shown against both."""
+    """Error against cost on the cohesive gas (area fraction 0.2, u_scale
+    5 cm/s, step 4e-6 s), ACC_N particles (quick: 300) over ACC_T
+    (quick: 0.4 of it), against a truth: pairCollision with pairModel hertzDMT
+    at E = 70 GPa resolved (collisionResolutionSteps ACC_RESOLUTION; half
+    and twice that on the first seed show its convergence), over ACC_SEEDS
+    initial gases (quick: 2) for its statistical error. Candidates on the
+    same gases: the hard sphere with hamakerContact and with hertzDMT,
+    pairCollision hertzDMT softened to 1 MPa, 100 MPa, 10 GPa with the
+    Hamaker constant rescaled to keep the critical speed, and the
+    calibrated pairSpringSliderDashpot at 1 MPa. Errors: collisions
+    (relative), agglomerated fraction (absolute), agglomerate size
+    distribution (total variation distance over 2, 3, 4+ primaries).
+    accuracy_runs.csv (every run), accuracy.csv (means, errors), accuracy.png."""
+    n = 300 if quick else ACC_N
+    dt = 0.02 * D / 0.05
+    steps = int(round((0.4 if quick else 1) * ACC_T / dt))
+    seeds = ACC_SEEDS[:2] if quick else ACC_SEEDS
     rows = []
-    scenes = {
-        "gas": dict(make=gas_case, n=500 if quick else 1000, dt=0.02 * D / 0.05,
-                    T=(200 if quick else 400) * 0.02 * D / 0.05,
-                    factors=[0.25, 1, 4, 16, 32] if quick else [0.25, 0.5, 1, 2, 4, 8, 16, 32],
-                    resolutions=[1, 4, 16] if quick else [1, 2, 4, 8, 16, 32]),
-        "channel": dict(make=channel_case, n=2000,
-                        dt=caseSetup.derive(caseSetup.parser().parse_args([]))["cloudDeltaT"],
-                        T=0.5e-3 if quick else 1e-3,
-                        factors=[0.5, 1, 4] if quick else [0.25, 0.5, 1, 2, 4, 8],
-                        resolutions=[1, 2] if quick else [1, 2, 4, 8]),
-    }
-    for scene, s in scenes.items():
-        extra = {"base": s["n"]} if scene == "gas" else {}
-        runs = [("cohesiveHardSphere", f * s["dt"], None) for f in s["factors"]] + \
-            [("pairCollision", s["dt"], res) for res in s["resolutions"]]
-        for model, dt, res in runs:
-            d = os.path.join(out, "cases", "accuracy", "%s_%s_%g" % (
-                scene, model, res if res else dt / s["dt"]))
-            case = run_case(s["make"](d, s["n"], model, cal, resolution=res or 12,
-                                      steps=int(round(s["T"] / dt)), delta_t=dt, **extra))
-            rows.append(dict(scene=scene, model=model, N=s["n"], deltaT=dt,
-                             stepFactor=dt / s["dt"], resolution=res or "",
-                             **gas_outcome(case, model)))
-            print(rows[-1], flush=True)
-        mine = [r for r in rows if r["scene"] == scene]
-        refs = {"cohesiveHardSphere": mine[0],
-                "pairCollision": [r for r in mine if r["model"] == "pairCollision"][-1]}
-        for r in mine:
-            for name, ref in refs.items():
-                r["collisionError_vs_" + name] = abs(r["collisions"] / ref["collisions"] - 1)
-                r["fractionError_vs_" + name] = abs(r["fraction"] - ref["fraction"])
-    cols = ["scene", "model", "N", "deltaT", "stepFactor", "resolution", "steps",
-            "subCycles", "collisions", "agglomerations", "fraction", "cost"] + \
-        ["%sError_vs_%s" % (q, m) for m in ("cohesiveHardSphere", "pairCollision")
-         for q in ("collision", "fraction")]
-    write_csv(os.path.join(out, "accuracy.csv"), rows, cols)
-    _plot_accuracy(os.path.join(out, "accuracy.png"), rows, scenes)
-    return rows
+
+    def run(name, label, model, seed, kwargs):
+        d = os.path.join(out, "cases", "accuracy", "%s_seed%d" % (name, seed))
+        case = gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n,
+                        **kwargs)
+        run_case(case)
+        energy = None if model == "cohesiveHardSphere" else \
+            bound_energy(model, kwargs.get("young"), cal)
+        row = dict(name=name, label=label, model=model, seed=seed, N=n,
+                   T=steps * dt, resolution=kwargs.get("resolution", ""),
+                   **accuracy_outcome(case, model, case["L"], energy))
+        rows.append(row)
+        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
+                                   "fraction", "cost", "subCycles")}, flush=True)
+        _clean_fields(d)
+        return row
+
+    ref_kw = {"young": E_HARD, "resolution": ACC_RESOLUTION}
+    for res in (ACC_RESOLUTION / 2, 2 * ACC_RESOLUTION):
+        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
+            seeds[0], dict(ref_kw, resolution=res))
+    for seed in seeds:
+        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
+            seed, ref_kw)
+    for name, label, model, kw in accuracy_candidates(quick):
+        for seed in seeds:
+            run(name, label, model, seed, kw)
+    write_csv(os.path.join(out, "accuracy_runs.csv"), rows, list(rows[-1]))
+    summary = accuracy_summary(rows)
+    write_csv(os.path.join(out, "accuracy.csv"), summary, list(summary[0]))
+    print(format_accuracy(summary))
+    _plot_accuracy(os.path.join(out, "accuracy.png"), summary, n, steps * dt)
+    return summary
 
 
-def _plot_accuracy(path, rows, scenes):
+def accuracy_summary(rows):
+    """Per candidate (and the reference at each resolution): the means over
+    its seeds, their standard errors, and its errors against the
+    reference's means with their standard errors (the candidate's and the
+    reference's combined)."""
+    names = list(dict.fromkeys(r["name"] for r in rows))
+    out = []
+    for name in names:
+        mine = [r for r in rows if r["name"] == name]
+        s = {"name": name, "label": mine[0]["label"], "seeds": len(mine)}
+        for q in ("collisions", "fraction", "cost"):
+            v = np.array([r[q] for r in mine], float)
+            s[q] = float(v.mean())
+            s[q + "SE"] = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else \
+                float("nan")
+        dist = np.array([[r["share" + k] for k in ACC_SIZES] for r in mine])
+        for k, col, se in zip(ACC_SIZES, dist.mean(axis=0),
+                              dist.std(axis=0, ddof=1) / math.sqrt(len(mine))
+                              if len(mine) > 1 else [float("nan")] * 3):
+            s["share" + k] = float(col)
+            s["share" + k + "SE"] = float(se)
+        s["agglomerations"] = float(np.mean([r["agglomerations"] for r in mine]))
+        s["subCycles"] = mine[-1]["subCycles"]
+        out.append(s)
+    ref = next(s for s in out if s["name"] == "reference")
+    for s in out:
+        if s["name"].startswith("reference_res"):
+            # The same gas at another resolution: against the reference's
+            # run of that seed, no statistical error
+            one = next(r for r in rows if r["name"] == "reference"
+                       and r["seed"] == next(m["seed"] for m in rows if m["name"] == s["name"]))
+            s["collisionError"] = abs(s["collisions"] / one["collisions"] - 1)
+            s["fractionError"] = abs(s["fraction"] - one["fraction"])
+            s["sizeError"] = 0.5 * sum(abs(s["share" + k] - one["share" + k])
+                                       for k in ACC_SIZES)
+            for q in ("collision", "fraction", "size"):
+                s[q + "ErrorSE"] = float("nan")
+            continue
+
+        def both(a, b):
+            return a if s is ref else math.sqrt(a * a + b * b)
+        s["collisionError"] = abs(s["collisions"] / ref["collisions"] - 1)
+        s["collisionErrorSE"] = both(s["collisionsSE"], ref["collisionsSE"]) / ref["collisions"]
+        s["fractionError"] = abs(s["fraction"] - ref["fraction"])
+        s["fractionErrorSE"] = both(s["fractionSE"], ref["fractionSE"])
+        s["sizeError"] = 0.5 * sum(abs(s["share" + k] - ref["share" + k]) for k in ACC_SIZES)
+        s["sizeErrorSE"] = 0.5 * sum(both(s["share" + k + "SE"], ref["share" + k + "SE"])
+                                     for k in ACC_SIZES)
+    return out
+
+
+def format_accuracy(summary):
+    """The summary as a markdown table (as validation/results/README.md)."""
+    lines = ["| candidate | CPU s per simulated s | collisions | error | agglomerated "
+             "fraction | error | sizes 2 / 3 / 4+ | error |",
+             "|---|---|---|---|---|---|---|---|"]
+    for s in summary:
+        lines.append("| %s | %.3g | %.0f +- %.0f | %.3f +- %.3f | %.4f +- %.4f | %.4f +- %.4f"
+                     " | %.2f / %.2f / %.2f | %.2f +- %.2f |" % (
+                         s["label"], s["cost"], s["collisions"], s["collisionsSE"],
+                         s["collisionError"], s["collisionErrorSE"], s["fraction"],
+                         s["fractionSE"], s["fractionError"], s["fractionErrorSE"],
+                         s["share2"], s["share3"], s["share4+"], s["sizeError"],
+                         s["sizeErrorSE"]))
+    return "\n".join(lines)
+
+
+def _plot_accuracy(path, summary, n, T):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(len(scenes), 2, figsize=(11, 4 * len(scenes)), squeeze=False)
-    for ax_row, (scene, s) in zip(axes, scenes.items()):
-        mine = [r for r in rows if r["scene"] == scene]
-        for ax, q, label in ((ax_row[0], "collision", "relative error in collisions"),
-                             (ax_row[1], "fraction", "error in agglomerated fraction")):
-            for name, mk, lab in (("cohesiveHardSphere", "o", "hard sphere (deltaT x)"),
-                                  ("pairCollision", "s", "soft sphere (resolution)")):
-                part = [r for r in mine if r["model"] == name]
-                cost = [r["cost"] for r in part]
-                for ref, ls in (("cohesiveHardSphere", "-"), ("pairCollision", ":")):
-                    err = [max(r["%sError_vs_%s" % (q, ref)], 1e-4) for r in part]
-                    ax.loglog(cost, err, mk + ls, label="%s vs %s reference" % (lab, ref))
-                for r, c in zip(part, cost):
-                    tag = "%g" % (r["stepFactor"] if name == "cohesiveHardSphere"
-                                  else r["resolution"])
-                    ax.annotate(tag, (c, max(r["%sError_vs_%s" % (q, name)], 1e-4)),
-                                fontsize=7, xytext=(3, 3), textcoords="offset points")
-            ax.set_xlabel("cost: CPU s per simulated s")
-            ax.set_ylabel(label + " (floor 1e-4)")
-            ax.set_title("%s, %d particles, %.2g s" % (scene, s["n"], s["T"]), fontsize=9)
-            ax.grid(True, which="both", alpha=0.3)
-        ax_row[0].legend(fontsize=7)
-    fig.tight_layout()
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5.4))
+    ref = next(s for s in summary if s["name"] == "reference")
+    markers = dict(hardHamaker="o", hardHertzDMT="D", pairSSD="s")
+    for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
+                         (axes[1], "fraction", "error in agglomerated fraction"),
+                         (axes[2], "size", "error in agglomerate sizes (total variation)")):
+        floor = 1e-4
+        for s in summary:
+            if s["name"].startswith("reference"):
+                continue
+            err = max(s[q + "Error"], floor)
+            ax.errorbar([s["cost"]], [err], yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
+                                                  [s[q + "ErrorSE"]]],
+                        fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
+        se = {"collision": ref["collisionsSE"] / ref["collisions"],
+              "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
+        ax.axhline(se, color="k", ls="--", lw=0.8,
+                   label="reference's standard error (%d seeds)" % ref["seeds"])
+        ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
+                   label="reference's cost (70 GPa, resolution %d)" % ACC_RESOLUTION)
+        for s in summary:
+            if s["name"].startswith("reference_res"):
+                ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
+                        label="reference, one seed, %s" % s["label"].split(" at ")[1])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("cost: CPU s per simulated s")
+        ax.set_ylabel(title + " (floor %g)" % floor)
+        ax.grid(True, which="both", alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5)
+    fig.suptitle("cohesive gas, %d particles, %.2g ms, against pairCollision hertzDMT at "
+                 "70 GPa" % (n, 1e3 * T), fontsize=10)
+    fig.tight_layout(rect=(0, 0.13, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 

@@ -10,6 +10,14 @@
 - benchmark's helpers on small inputs: the log parser and the per-step
   cost, the table and CSV writers, the gas tiling, the channel's Poiseuille
   cells and its scaled case.
+- the accuracy part's pieces: the softened pairModel hertzDMT with its
+  Hamaker constant rescaled as E^(2/5) keeps the 70 GPa contact's critical
+  speed (the reduced speed unit to 1e-12; two-particle runs at 1 MPa and
+  100 MPa, collisionResolutionSteps 40, stick at 0.98 and bounce at 1.02
+  times it, where the unscaled adhesion at 1 MPa would stick pairs more
+  than 5 times faster); the agglomerates
+  of touching spheres across the periodic box; the errors and their
+  standard errors of the summary against hand values.
 """
 import csv
 import math
@@ -22,6 +30,7 @@ import benchmark as bm
 import cohesive_collide as cc
 import foam_lagrangian as fl
 import hard_disk_gas as hdg
+import reference_hertz_dmt as ref
 import soft_sphere
 
 # calibrate() for E = 1e6 Pa, e = 0.9 and the channel's spheres (written in
@@ -171,3 +180,73 @@ def test_channel_case_scales_the_length_with_the_count(tmp_path):
     assert "cohesionEnergyDensity %r;" % GAMMA in props
     U = open(os.path.join(case["directory"], "0", "U")).read()
     assert "\n%d\n(" % (13 * 32) in U
+
+
+# ---- the accuracy part ---------------------------------------------------------
+
+def dmt_critical_speed(E, A):
+    m = bm.RHO * math.pi * bm.D ** 3 / 6
+    return ref.sticking_speed(ref.damping_for(bm.RESTITUTION)) * ref.speed_unit(
+        m / 2, bm.D / 4, A, E, bm.NU_P)
+
+
+def test_rescaled_hamaker_keeps_the_critical_speed():
+    v = dmt_critical_speed(bm.E_HARD, 1e-19)
+    assert v == pytest.approx(0.023484, rel=1e-4)
+    for E in bm.ACC_SOFT_E:
+        assert dmt_critical_speed(E, bm.rescaled_hamaker(E)) == pytest.approx(v, rel=1e-12)
+    # unscaled, the 1 MPa contact would stick far faster pairs
+    assert dmt_critical_speed(1e6, 1e-19) > 5 * v
+
+
+@pytest.mark.parametrize("E", [1e6, 1e8])
+def test_softened_hertz_dmt_sticks_below_and_bounces_above(tmp_path, E):
+    v = dmt_critical_speed(bm.E_HARD, 1e-19)
+    for factor, bonded in ((0.98, 1), (1.02, 0)):
+        case = bm.pair_case(str(tmp_path / ("pair_%g" % factor)), factor * v, None,
+                            resolution=40, young=E)
+        bm.run_case(case)
+        c = bm.read_contacts(case["directory"])
+        assert (c["onsets"][-1], c["open"][-1]) == (1, bonded), (E, factor)
+
+
+def test_clusters_of_touching_spheres_across_the_periodic_box(tmp_path):
+    case = bm.gas_case(str(tmp_path / "gas"), 10, "none", steps=2, base=10, phi=0.01)
+    L = np.array(case["L"])
+    z = 0.5 * L[0] / max(3, int(L[0] // (2.5 * bm.D)))
+    x = [[0.3 * bm.D, 0.5 * L[1]], [L[0] - 0.69 * bm.D, 0.5 * L[1]],    # across x
+         [0.5 * L[0], 0.5 * L[1]], [0.5 * L[0] + 0.999 * bm.D, 0.5 * L[1]],
+         [0.5 * L[0] + 1.998 * bm.D, 0.5 * L[1]],                      # a chain of 3
+         [0.5 * L[0], 0.2 * L[1]], [0.5 * L[0] + 1.001 * bm.D, 0.2 * L[1]]]  # apart
+    x = np.column_stack([x, np.full(len(x), z)])
+    hdg.write_cloud(case["directory"], x, np.zeros_like(x), bm.D, bm.RHO)
+    sizes = bm.clusters(case["directory"], "pairHertzDMT", L)
+    assert sorted(sizes) == [1, 1, 2, 3]
+    assert list(bm.size_distribution(sizes)) == [0.5, 0.5, 0.0]
+    # the hard sphere's agglomerates by volume
+    d = bm.D * np.cbrt([1, 2, 5])
+    hdg.write_cloud(case["directory"], x[:3], np.zeros((3, 3)), d, bm.RHO)
+    assert list(bm.clusters(case["directory"], "cohesiveHardSphere", L)) == [1, 2, 5]
+
+
+def test_accuracy_summary_errors():
+    def row(name, seed, coll, agg, shares):
+        return {"name": name, "label": name, "seed": seed, "collisions": coll,
+                "agglomerations": agg, "fraction": agg / coll, "cost": 10.0 * seed,
+                "subCycles": 1, **{"share" + k: v for k, v in zip(bm.ACC_SIZES, shares)}}
+    rows = [row("reference", 1, 100, 10, (1, 0, 0)), row("reference", 2, 120, 12, (0.5, 0.5, 0)),
+            row("reference_res5", 1, 105, 10, (0, 0, 0)),
+            row("cand", 1, 150, 30, (1, 0, 0)), row("cand", 2, 150, 30, (1, 0, 0))]
+    s = {r["name"]: r for r in bm.accuracy_summary(rows)}
+    ref_, cand, res = s["reference"], s["cand"], s["reference_res5"]
+    assert ref_["collisions"] == 110 and ref_["collisionsSE"] == pytest.approx(10)
+    assert ref_["fraction"] == pytest.approx(0.1) and ref_["fractionSE"] == 0
+    assert cand["collisionError"] == pytest.approx(150 / 110 - 1)
+    assert cand["collisionErrorSE"] == pytest.approx(10 / 110)
+    assert cand["fractionError"] == pytest.approx(0.1)
+    # shares: reference (0.75, 0.25, 0) +- (0.25, 0.25, 0)
+    assert cand["sizeError"] == pytest.approx(0.25)
+    assert cand["sizeErrorSE"] == pytest.approx(0.25)
+    # the other resolution against the reference's run of its seed
+    assert res["collisionError"] == pytest.approx(0.05)
+    assert res["sizeError"] == pytest.approx(0.5)
