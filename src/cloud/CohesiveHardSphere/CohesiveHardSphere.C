@@ -412,12 +412,15 @@ void Foam::CohesiveHardSphere<CloudType>::undoInjectionMove(const scalar dt)
     // moved by the injection: older than dt, which tells injected parcels
     // from those a case's first step reads (age 0 in the file; their ids
     // may start at the counter when the case has no uniform properties).
+    // A parcel from a processor this run does not have (a restart on fewer)
+    // was not injected in it.
     bool moved = false;
     for (parcelType& p : this->owner())
     {
         if
         (
-            p.origId() >= idMark_[p.origProc()]
+            p.origProc() < idMark_.size()
+         && p.origId() >= idMark_[p.origProc()]
          && p.age() > dt*(1 + 1e-9)
         )
         {
