@@ -1,8 +1,9 @@
 """Python front end of the single-collision calculator `cohesiveCollide`.
 
 Writes the calculator's dictionary file from Python values, runs it, and
-reads its JSON lines back. Also the closed forms of src/collisionLaw/model.md that
-scripts and tests compare the calculator with.
+reads its JSON lines back: pairs, and particle-wall hits by the walls law.
+Also the closed forms of src/collisionLaw/model.md that scripts and tests
+compare the calculator with.
 """
 import json
 import math
@@ -25,6 +26,21 @@ PAPER_COEFFS = {
                              "Dc": 2e-10, "Ct": 1.43},
     "hertzDMTCoeffs": {"A": 1e-19, "E": 7e10, "nu": 0.16, "Dc": 2e-10},
     "constantImpulseCoeffs": {"Jnc": 1e-14},
+}
+
+
+# The particles' material as a cloud's constantProperties gives it, which
+# the walls law reads (the paper's quartz).
+PARTICLE_MATERIAL = {"youngsModulus": 7e10, "poissonsRatio": 0.16}
+
+# A walls dictionary: adhesive steel walls (E, nu of the wall).
+WALL_COEFFS = {
+    "e": 0.8,
+    "f": 0.2,
+    "cohesion": "hamakerContact",
+    "hamakerContactCoeffs": {"A": 1e-19, "E": 2e11, "nu": 0.3},
+    "deposition": "off",
+    "roughness": 0,
 }
 
 
@@ -77,6 +93,16 @@ def pair_at_contact(d1, d2, n, U1, U2, omega1=(0, 0, 0), omega2=(0, 0, 0),
     }
 
 
+def wall_hit(d, n, U, omega=(0, 0, 0), rho=2200.0, patch=None):
+    """A wallHits entry: a particle touching the wall of outward unit
+    normal n (the calculator normalises it)."""
+    hit = {"d": d, "rho": rho, "U": np.asarray(U, float),
+           "omega": np.asarray(omega, float), "n": np.asarray(n, float)}
+    if patch:
+        hit["patch"] = patch
+    return hit
+
+
 def executable():
     exe = shutil.which("cohesiveCollide")
     if exe is None:
@@ -86,14 +112,19 @@ def executable():
     return exe
 
 
-def dictionary_text(coeffs, pairs):
-    """The calculator's input file: coefficients and pairs."""
-    body = [foam_dict({"cohesiveHardSphereCoeffs": coeffs}), "pairs", "("]
-    for p in pairs:
-        body.append("    {")
-        body.append(foam_dict(p, "        "))
-        body.append("    }")
-    body.append(");")
+def dictionary_text(coeffs, pairs, wall_hits=(), material=None):
+    """The calculator's input file: coefficients, pairs, and wall hits
+    with the particles' material."""
+    body = [foam_dict({"cohesiveHardSphereCoeffs": coeffs})]
+    if material is not None:
+        body.append(foam_dict({"constantProperties": material}))
+    for name, entries in (("pairs", pairs), ("wallHits", wall_hits)):
+        body += [name, "("]
+        for p in entries:
+            body.append("    {")
+            body.append(foam_dict(p, "        "))
+            body.append("    }")
+        body.append(");")
     return "\n".join(body) + "\n"
 
 
@@ -130,6 +161,16 @@ def run(coeffs, pairs, log=False):
     return out
 
 
+def run_walls(coeffs, hits, material=PARTICLE_MATERIAL, log=False):
+    """Collide each wall hit once by the walls law of coeffs; one result
+    mapping per hit, in order."""
+    out = run_text(dictionary_text(coeffs, (), hits, material), log)
+    results = out[0] if log else out
+    if len(results) != len(hits):
+        raise RuntimeError(f"{len(hits)} wall hits in, {len(results)} results out")
+    return out
+
+
 def effective_properties(d1, d2, rho1, rho2):
     m1, m2 = sphere_mass(d1, rho1), sphere_mass(d2, rho2)
     r1, r2 = d1 / 2, d2 / 2
@@ -157,6 +198,25 @@ def critical_speed(d1, d2, rho1=2200.0, rho2=2200.0, coeffs=PAPER_COEFFS):
     K = (h.get("Ct", 1.43) / 6) * (mEff**2 / EEff**2) ** 0.2 \
         * h["A"] * rEff**0.8 / h.get("Dc", 2e-10) ** 2
     return (K / (mEff * coeffs["e"])) ** (5 / 6)
+
+
+def wall_modulus(E, nu, Ep, nup):
+    """E* of a particle (Ep, nup) against a wall (E, nu),
+    [(1 - nu^2)/E + (1 - nup^2)/Ep]^-1 (model.md)."""
+    return 1 / ((1 - nu**2) / E + (1 - nup**2) / Ep)
+
+
+def wall_critical_speed(d, rho, walls=WALL_COEFFS, material=PARTICLE_MATERIAL):
+    """The pair formula of critical_speed with m* = m, r* = r, the
+    sphere-plane force A r/(6 Dc^2) and E* of particle against wall:
+    below it Eq. 20 holds at the wall."""
+    h = walls["hamakerContactCoeffs"]
+    m, r = sphere_mass(d, rho), d / 2
+    EEff = wall_modulus(h["E"], h["nu"], material["youngsModulus"],
+                        material["poissonsRatio"])
+    K = (h.get("Ct", 1.43) / 6) * (m**2 / EEff**2) ** 0.2 \
+        * h["A"] * r**0.8 / h.get("Dc", 2e-10) ** 2
+    return (K / (m * walls["e"])) ** (5 / 6)
 
 
 def critical_speed_sweep(coeffs, d1, d2, rho1=2200.0, rho2=2200.0,

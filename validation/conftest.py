@@ -9,7 +9,7 @@ sys.path.insert(0, HERE)
 # through the calculator, its inputs and the theory; tests that run an
 # OpenFOAM case (test_cloud, test_parallel, ...) are in the full suite only
 FAST_MODULES = {"test_law", "test_inputs", "test_hertz_dmt", "test_regime_map",
-                "test_setup", "test_single_contact"}
+                "test_setup", "test_single_contact", "test_walls"}
 
 
 def pytest_configure(config):

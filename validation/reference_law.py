@@ -16,15 +16,24 @@ def jnc_hamaker(mEff, rEff, nG0, A, E, nu, Dc=2e-10, Ct=1.43):
     return tc * A * rEff / (6 * Dc**2), tc
 
 
-def cohesion_impulse(coeffs, mEff, rEff, nG0):
+def cohesion_impulse(coeffs, mEff, rEff, nG0, material=None):
+    """Jnc and tc of coeffs' law; with material (youngsModulus,
+    poissonsRatio of the particle) coeffs are a wall's, whose E and nu are
+    the wall's."""
     law = coeffs["cohesion"]
     if law == "none":
         return 0.0, 0.0
     if law == "constantImpulse":
         return coeffs["constantImpulseCoeffs"]["Jnc"], 0.0
     h = coeffs["hamakerContactCoeffs"]
-    return jnc_hamaker(mEff, rEff, nG0, h["A"], h["E"], h["nu"],
-                       h.get("Dc", 2e-10), h.get("Ct", 1.43))
+    E, nu = h["E"], h["nu"]
+    if material is not None:
+        # The E, nu of one material that give the wall contact's E*
+        EEff = 1 / ((1 - nu**2) / E + (1 - material["poissonsRatio"]**2)
+                    / material["youngsModulus"])
+        E, nu = 2 * EEff, 0.0
+    return jnc_hamaker(mEff, rEff, nG0, A=h["A"], E=E, nu=nu,
+                       Dc=h.get("Dc", 2e-10), Ct=h.get("Ct", 1.43))
 
 
 class Sphere:
@@ -94,6 +103,57 @@ def agglomerate(coeffs, s1, s2, n):
         omega = np.linalg.solve(Itensor, M1 + M2)
     d = 2 * (s1.r**3 + s2.r**3) ** (1 / 3)
     return dict(d=d, x=x, U=U, omega=omega, m=M)
+
+
+def collide_wall(coeffs, walls, material, hit):
+    """A particle on a wall of infinite mass and radius at rest: the
+    pair's closed forms (Eqs. 8a-d, 14a-d) in the limit m2 -> inf
+    (s2.m/M -> 1, s1.m/M -> 0, m* = m, r* = r: Crowe et al.'s wall
+    relations), with the paper reading's repeats; a captured particle keeps
+    its velocity along the wall only."""
+    e, f = walls["e"], walls["f"]
+    r = hit["d"] / 2
+    m = hit["rho"] * math.pi * hit["d"]**3 / 6
+    n = np.asarray(hit["n"], float)
+    n = n / np.linalg.norm(n)
+    U = np.asarray(hit["U"], float)
+    w = np.asarray(hit["omega"], float)
+    paper = coeffs["tangentialCriterion"] == "paper"
+    sums = dict(Jna=0.0, Jnc=0.0, Jt=0.0, tc=0.0)
+    regime = None
+    repeats = 0
+    while True:
+        U0 = U
+        nU = n @ U0
+        Jnc, tc = cohesion_impulse(walls, m, r, nU, material)
+        Jna = -m * (1 + e) * nU
+        Gct0 = U0 - nU * n + r * np.cross(w, n)
+        slip = np.linalg.norm(Gct0)
+        t = Gct0 / slip if slip > 0 else np.zeros(3)
+        sliding = f * (-Jna + Jnc) < (2 / 7) * m * slip
+        nxt = np.cross(n, t)
+        if sliding:
+            Jt = (Jna - Jnc) * f
+            U = U0 + Jnc / m * (n - f * t) - (1 + e) * nU * (n + f * t)
+            w = w + 5 / (2 * r) * nxt * f * (-Jnc / m - (1 + e) * nU)
+        else:
+            Jt = -(2 / 7) * m * slip
+            U = U0 + (Jnc / m - (1 + e) * nU) * n - 2 / 7 * slip * t
+            w = w - 5 / (7 * r) * slip * nxt
+        regime = regime or ("slide" if sliding else "stick")
+        for k, v in (("Jna", Jna), ("Jnc", Jnc), ("Jt", Jt), ("tc", tc)):
+            sums[k] += v
+        captured_n = Jnc > m * e * nU                             # Eq. 20
+        captured_t = Jt < -m * (t @ U0)                           # Eq. 21
+        if (captured_n and (not sliding or not paper or captured_t)) \
+                or repeats == MAX_REPEATS:
+            U = U - max(n @ U, 0.0) * n
+            return dict(outcome="captured", regime=regime, repeats=repeats,
+                        U=U, omega=w, **sums)
+        if not captured_n:
+            return dict(outcome="bounce", regime=regime, repeats=repeats,
+                        U=U, omega=w, **sums)
+        repeats += 1
 
 
 def collide(coeffs, pair):

@@ -117,6 +117,25 @@ Foam::scalar Foam::coeffReaders::getScalarOrDefault
 }
 
 
+void Foam::coeffReaders::checkKeys
+(
+    const dictionary& dict,
+    const wordList& allowed
+)
+{
+    for (const entry& e : dict)
+    {
+        if (!allowed.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown keyword '" << e.keyword() << "' in dictionary "
+                << dict.name() << ": allowed are " << allowed << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
 bool Foam::coeffReaders::getSwitch(const dictionary& dict, const word& key)
 {
     const word str(dict.get<word>(key, keyType::LITERAL));

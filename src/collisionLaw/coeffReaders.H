@@ -73,6 +73,10 @@ scalar getScalarOrDefault
 //- Required on/off keyword (on/off, yes/no, true/false)
 bool getSwitch(const dictionary& dict, const word& key);
 
+//- Stop on a keyword of dict that is not one of allowed (a misspelt
+//  optional keyword would otherwise fall back to its default unseen)
+void checkKeys(const dictionary& dict, const wordList& allowed);
+
 //- Required keyword whose word is one of the choices' names
 template<class EnumType>
 EnumType getChoice

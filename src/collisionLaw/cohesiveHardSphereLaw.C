@@ -54,7 +54,22 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
     ),
     agglomeration_(coeffReaders::getSwitch(coeffs, "agglomeration")),
     cohesion_(cohesionModel::New(coeffs))
-{}
+{
+    // Every law's Coeffs may stand by, only the selected one's is read;
+    // walls is the wall law's (cohesiveHardSphereWallLaw), the last three
+    // the collisions.dat writer's (functionObjects::writeFile)
+    wordList allowed
+    ({
+        "e", "f", "tangentialCriterion", "agglomerateInertia",
+        "agglomeration", "cohesion", "walls",
+        "writePrecision", "writeToFile", "useUserTime"
+    });
+    for (const word& law : cohesionModel::lawNames())
+    {
+        allowed.append(law + "Coeffs");
+    }
+    coeffReaders::checkKeys(coeffs, allowed);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -104,36 +119,39 @@ Foam::vector Foam::cohesiveHardSphereLaw::Gct
 
 Foam::cohesiveHardSphereLaw::exchange Foam::cohesiveHardSphereLaw::impulse
 (
-    const sphere& p1,
-    const sphere& p2,
-    const vector& n
-) const
+    const scalar mEff,
+    const scalar rEff,
+    const vector& n,
+    const vector& G0,
+    const vector& Gct0,
+    const scalar e,
+    const scalar f,
+    const cohesionModel& cohesion
+)
 {
-    const scalar m = mEff(p1, p2);
-    const vector G0(p1.U - p2.U);
+    const scalar m = mEff;
     const scalar nG0 = n & G0;
 
     exchange ex;
 
-    ex.Jna = -m*(1 + e_)*nG0;
+    ex.Jna = -m*(1 + e)*nG0;
 
-    const cohesionModel::impulse cohesive = cohesion_->Jnc(m, rEff(p1, p2), nG0);
+    const cohesionModel::impulse cohesive = cohesion.Jnc(m, rEff, nG0);
     ex.Jnc = cohesive.Jnc;
     ex.tc = cohesive.tc;
 
-    const vector Gct0(Gct(p1, p2, n));
     const scalar magGct0 = mag(Gct0);
     ex.t = magGct0 > 0 ? Gct0/magGct0 : Zero;
 
     // Cohesion presses the surfaces together: it adds to the friction load
-    const scalar JtSlide = -f_*(mag(ex.Jna) + ex.Jnc);
+    const scalar JtSlide = -f*(mag(ex.Jna) + ex.Jnc);
     const scalar JtStick = -(2.0/7.0)*m*magGct0;
 
     // Eq. 9; without slip, or at exact equality, the pair sticks
     ex.sliding = JtSlide > JtStick;
     ex.Jt = ex.sliding ? JtSlide : JtStick;
 
-    ex.normalCaptured = ex.Jnc > m*e_*nG0;
+    ex.normalCaptured = ex.Jnc > m*e*nG0;
 
     // Both sides negative: friction must stop the relative translation
     const scalar Jtl = -m*(ex.t & G0);
@@ -143,9 +161,13 @@ Foam::cohesiveHardSphereLaw::exchange Foam::cohesiveHardSphereLaw::impulse
 }
 
 
-bool Foam::cohesiveHardSphereLaw::agglomerates(const exchange& ex) const
+bool Foam::cohesiveHardSphereLaw::captures
+(
+    const exchange& ex,
+    const tangentialCriterionType tangentialCriterion
+)
 {
-    if (!agglomeration_ || !ex.normalCaptured)
+    if (!ex.normalCaptured)
     {
         return false;
     }
@@ -153,8 +175,35 @@ bool Foam::cohesiveHardSphereLaw::agglomerates(const exchange& ex) const
     // Eq. 21 concerns sliding only: a sticking pair has no slip left
     return
         !ex.sliding
-     || tangentialCriterion_ == tangentialCriterionType::none
+     || tangentialCriterion == tangentialCriterionType::none
      || ex.tangentialCaptured;
+}
+
+
+Foam::cohesiveHardSphereLaw::exchange Foam::cohesiveHardSphereLaw::impulse
+(
+    const sphere& p1,
+    const sphere& p2,
+    const vector& n
+) const
+{
+    return impulse
+    (
+        mEff(p1, p2),
+        rEff(p1, p2),
+        n,
+        p1.U - p2.U,
+        Gct(p1, p2, n),
+        e_,
+        f_,
+        *cohesion_
+    );
+}
+
+
+bool Foam::cohesiveHardSphereLaw::agglomerates(const exchange& ex) const
+{
+    return agglomeration_ && captures(ex, tangentialCriterion_);
 }
 
 
@@ -284,10 +333,22 @@ Foam::scalar Foam::cohesiveHardSphereLaw::criticalSpeed
     const scalar rEff
 ) const
 {
+    return criticalSpeed(*cohesion_, e_, mEff, rEff);
+}
+
+
+Foam::scalar Foam::cohesiveHardSphereLaw::criticalSpeed
+(
+    const cohesionModel& cohesion,
+    const scalar e,
+    const scalar mEff,
+    const scalar rEff
+)
+{
     // Eq. 20 captures while Jn,c > m* e n.G0: bisect on log n.G0
     auto captured = [&](const scalar nG0)
     {
-        return cohesion_->Jnc(mEff, rEff, nG0).Jnc > mEff*e_*nG0;
+        return cohesion.Jnc(mEff, rEff, nG0).Jnc > mEff*e*nG0;
     };
 
     scalar lo = 1e-12;

@@ -256,6 +256,31 @@ public:
             //- Slip velocity of the contact point, Gct0 (Eq. 10)
             static vector Gct(const sphere& p1, const sphere& p2, const vector& n);
 
+            //- One impulse exchange of a contact of effective mass mEff and
+            //  radius rEff approaching along n at the relative velocity G0
+            //  with the contact point's slip Gct0, for restitution e,
+            //  friction f and a cohesion law: of a pair, or of a sphere
+            //  and a wall (cohesiveHardSphereWallLaw)
+            static exchange impulse
+            (
+                const scalar mEff,
+                const scalar rEff,
+                const vector& n,
+                const vector& G0,
+                const vector& Gct0,
+                const scalar e,
+                const scalar f,
+                const cohesionModel& cohesion
+            );
+
+            //- Whether the exchange captures (Eq. 20, and Eq. 21 when
+            //  sliding under tangentialCriterion paper)
+            static bool captures
+            (
+                const exchange& ex,
+                const tangentialCriterionType tangentialCriterion
+            );
+
             //- One impulse exchange of a pair approaching along n
             exchange impulse
             (
@@ -286,6 +311,16 @@ public:
             //  effective mass mEff and radius rEff [m/s] (0 without
             //  cohesion; Jn,c/n.G0 falls with n.G0 for every law)
             scalar criticalSpeed(const scalar mEff, const scalar rEff) const;
+
+            //- The same for restitution e and a cohesion law (of a pair,
+            //  or of a sphere and a wall)
+            static scalar criticalSpeed
+            (
+                const cohesionModel& cohesion,
+                const scalar e,
+                const scalar mEff,
+                const scalar rEff
+            );
 };
 
 

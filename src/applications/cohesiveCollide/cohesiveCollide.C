@@ -38,11 +38,29 @@ Description
     omega2; for an agglomerate d, x, U, omega. SI units, 17 significant
     digits.
 
+    Particle-wall collisions by the wall law (cohesiveHardSphereCoeffs'
+    walls dictionary; the particles' material as the cloud's
+    constantProperties gives it), each listed hit once:
+    \verbatim
+    constantProperties { youngsModulus 7e10; poissonsRatio 0.16; }
+    wallHits
+    (
+        {
+            d 10e-6; rho 2200;                  // [m], [kg/m3]
+            U (0 -0.03 0); omega (0 0 0);       // [m/s], [rad/s]
+            n (0 -1 0);                         // the wall's outward normal
+            patch lowerWall;                    // optional: its overrides
+        }
+    );
+    \endverbatim
+    Output keys: outcome (bounce | captured), regime, Jna, Jnc, Jt, tc,
+    repeats, U, omega.
+
 \*---------------------------------------------------------------------------*/
 
 #include "argList.H"
 #include "IFstream.H"
-#include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
 #include "mathematicalConstants.H"
 
 #include <iostream>
@@ -111,6 +129,42 @@ cohesiveHardSphereLaw::sphere readSphere
     return p;
 }
 
+//- One wall hit's particle and the wall's outward unit normal
+cohesiveHardSphereLaw::sphere readWallHit
+(
+    const dictionary& hitDict,
+    const label hiti,
+    vector& n
+)
+{
+    const scalar d = positive(hitDict, "d", hiti);
+    const scalar rho = positive(hitDict, "rho", hiti);
+
+    cohesiveHardSphereLaw::sphere p;
+    p.r = d/2;
+    p.m = rho*constant::mathematical::pi*pow3(d)/6;
+    p.x = Zero;
+    p.U = hitDict.get<vector>("U", keyType::LITERAL);
+    p.omega = hitDict.get<vector>("omega", keyType::LITERAL);
+
+    n = hitDict.get<vector>("n", keyType::LITERAL);
+    if (!(mag(n) > 0))
+    {
+        FatalIOErrorInFunction(hitDict)
+            << "wallHits[" << hiti << "]: n = " << n << " must not be zero"
+            << nl << exit(FatalIOError);
+    }
+    n /= mag(n);
+    if (!((n & p.U) > 0))
+    {
+        FatalIOErrorInFunction(hitDict)
+            << "wallHits[" << hiti << "]: the particle does not approach the"
+            << " wall: n.U = " << (n & p.U) << " m/s must be > 0" << nl
+            << exit(FatalIOError);
+    }
+    return p;
+}
+
 } // End anonymous namespace
 
 
@@ -133,7 +187,13 @@ int main(int argc, char *argv[])
         " the first exchange), Jna, Jnc, Jt [N s] and tc [s] (summed over the"
         " exchanges of the collision), repeats (immediate re-collisions of"
         " the paper reading of Eq. 21); after a bounce U1, U2, omega1, omega2;"
-        " for an agglomerate d, x, U, omega."
+        " for an agglomerate d, x, U, omega.\n"
+        "With a walls sub-dictionary, the particles' material in"
+        " constantProperties { youngsModulus; poissonsRatio; } and a list"
+        " 'wallHits' of entries { d; rho; U; omega; n; } (n the wall's outward"
+        " normal, n.U > 0; optionally patch, for its overrides), each hit is"
+        " collided once by the wall law: outcome (bounce|captured), regime,"
+        " Jna, Jnc, Jt, tc, repeats, U, omega."
     );
     argList::addArgument("dictFile", "The dictionary file of coefficients and pairs");
     argList::noBanner();
@@ -145,6 +205,7 @@ int main(int argc, char *argv[])
 
     argList args(argc, argv);
 
+
     const fileName dictFile(args[1]);
     IFstream is(dictFile);
     if (!is.good())
@@ -155,12 +216,13 @@ int main(int argc, char *argv[])
     }
     const dictionary dict(is);
 
-    const cohesiveHardSphereLaw law
-    (
-        dict.subDict("cohesiveHardSphereCoeffs")
-    );
+    const dictionary& coeffs = dict.subDict("cohesiveHardSphereCoeffs");
+    const cohesiveHardSphereLaw law(coeffs);
 
-    const List<dictionary> pairs(dict.lookup("pairs"));
+    const List<dictionary> pairs
+    (
+        dict.getOrDefault<List<dictionary>>("pairs", List<dictionary>())
+    );
 
     forAll(pairs, pairi)
     {
@@ -221,6 +283,52 @@ int main(int argc, char *argv[])
                 << ", \"omega2\": " << array(result.p2.omega);
         }
         std::cout << "}" << std::endl;
+    }
+
+    const List<dictionary> hits
+    (
+        dict.getOrDefault<List<dictionary>>("wallHits", List<dictionary>())
+    );
+    if (hits.size() && !coeffs.found("walls", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "wallHits need a walls dictionary in " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+
+    forAll(hits, hiti)
+    {
+        dictionary hitDict(hits[hiti]);
+        hitDict.name() = dict.name() + "/wallHits/" + Foam::name(hiti);
+
+        const cohesiveHardSphereWallLaw wallLaw
+        (
+            cohesiveHardSphereWallLaw::coeffsFor
+            (
+                coeffs.subDict("walls"),
+                hitDict.getOrDefault<word>("patch", word::null),
+                wordList()
+            ),
+            coeffs,
+            dict.subDict("constantProperties")
+        );
+
+        vector n;
+        const cohesiveHardSphereLaw::sphere p(readWallHit(hitDict, hiti, n));
+        const cohesiveHardSphereWallLaw::outcome result(wallLaw.collide(p, n));
+
+        std::cout
+            << "{\"outcome\": "
+            << quoted(result.captured ? "captured" : "bounce")
+            << ", \"regime\": " << quoted(result.sliding ? "slide" : "stick")
+            << ", \"Jna\": " << number(result.Jna)
+            << ", \"Jnc\": " << number(result.Jnc)
+            << ", \"Jt\": " << number(result.Jt)
+            << ", \"tc\": " << number(result.tc)
+            << ", \"repeats\": " << result.repeats
+            << ", \"U\": " << array(result.p.U)
+            << ", \"omega\": " << array(result.p.omega)
+            << "}" << std::endl;
     }
 
     return 0;

@@ -227,6 +227,180 @@ void Foam::CohesiveHardSphere<CloudType>::checkParcel
 
 
 template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::readWalls()
+{
+    CloudType& cloud = this->owner();
+    const polyBoundaryMesh& patches = cloud.mesh().boundaryMesh();
+    patchLaw_.setSize(patches.size(), label(-1));
+
+    handOff_ = dynamic_cast<wallInteraction*>(&cloud.patchInteraction());
+
+    const dictionary* walls =
+        this->coeffDict().findDict("walls", keyType::LITERAL);
+    if (!walls)
+    {
+        Info<< "    cohesiveHardSphere: no walls dictionary: smooth elastic"
+            << " walls (restitution 1, no friction, no adhesion), as the"
+            << " paper's" << endl;
+        return;
+    }
+
+    if (!handOff_)
+    {
+        const dictionary& models = cloud.subModelProperties();
+        FatalIOErrorInFunction(models)
+            << "Bad value of keyword 'patchInteractionModel' in dictionary "
+            << models.name() << ": patchInteractionModel = "
+            << models.get<word>("patchInteractionModel")
+            << " would apply a wall law of its own where a particle's centre"
+            << " reaches a wall within a step, beside the walls law of "
+            << walls->name() << "; use patchInteractionModel"
+            << " cohesiveHardSphere, which hands those hits to the walls"
+            << " law" << nl << exit(FatalIOError);
+    }
+
+    // Every override names a wall patch or a group of wall patches
+    wordList wallPatches;
+    for (const polyPatch& pp : patches)
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            wallPatches.append(pp.name());
+        }
+    }
+    const dictionary* overrides = walls->findDict("patches", keyType::LITERAL);
+    if (overrides)
+    {
+        for (const entry& e : *overrides)
+        {
+            bool named = false;
+            for (const polyPatch& pp : patches)
+            {
+                named = named
+                 || (
+                        isA<wallPolyPatch>(pp)
+                     && (pp.name() == e.keyword() || pp.inGroup(e.keyword()))
+                    );
+            }
+            if (!named || !e.isDict())
+            {
+                FatalIOErrorInFunction(*overrides)
+                    << "Bad entry '" << e.keyword() << "' in dictionary "
+                    << overrides->name() << ": it must be a dictionary named"
+                    << " after a wall patch or a group of wall patches; the"
+                    << " wall patches are " << wallPatches << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // One law for the walls dictionary, one for each override in use
+    HashTable<label, word> lawOf;
+    auto lawFor = [&](const dictionary& coeffs)
+    {
+        label lawi = lawOf.lookup(coeffs.name(), -1);
+        if (lawi < 0)
+        {
+            lawi = wallLaws_.size();
+            wallLaws_.append
+            (
+                new cohesiveHardSphereWallLaw
+                (
+                    coeffs,
+                    this->coeffDict(),
+                    cloud.constProps().dict()
+                )
+            );
+            lawOf.insert(coeffs.name(), lawi);
+        }
+        return lawi;
+    };
+    lawFor(cohesiveHardSphereWallLaw::coeffsFor(*walls, word::null, wordList()));
+
+    for (const polyPatch& pp : patches)
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            const dictionary coeffs
+            (
+                cohesiveHardSphereWallLaw::coeffsFor
+                (
+                    *walls,
+                    pp.name(),
+                    pp.inGroups()
+                )
+            );
+            const label lawi = lawFor(coeffs);
+            patchLaw_[pp.index()] = lawi;
+            const cohesiveHardSphereWallLaw& law = wallLaws_[lawi];
+            Info<< "    cohesiveHardSphere: wall " << pp.name() << ": e "
+                << law.e() << ", f " << law.f() << ", cohesion "
+                << coeffs.get<word>("cohesion") << " (" << coeffs.name()
+                << ")" << endl;
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::unMirror
+(
+    const UList<labelPair>& keys,
+    const UList<scalar>& fractions,
+    const UList<point>& points,
+    const UList<vector>& normals,
+    const scalar dt
+)
+{
+    handedOff_ = boolList(input_.spheres.size(), false);
+    if (keys.empty())
+    {
+        return;
+    }
+
+    typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
+    keyTable indexOf;
+    forAll(input_.keys, i)
+    {
+        indexOf.set(input_.keys[i], i);
+    }
+
+    // The unobstructed end of each path, the latest reflection undone
+    // first
+    Map<point> endOf;
+    labelList order;
+    sortedOrder(fractions, order);
+    forAllReverse(order, k)
+    {
+        const label hit = order[k];
+        const label i = indexOf.lookup(keys[hit], -1);
+        if (i < 0)
+        {
+            FatalErrorInFunction
+                << "Particle " << keys[hit] << " hit a wall in the tracking"
+                << " but is not in the cloud" << exit(FatalError);
+        }
+        if (!endOf.found(i))
+        {
+            endOf.set(i, input_.xEnd[i]);
+        }
+        const vector& n = normals[hit];
+        point& x = endOf[i];
+        x -= 2*((x - points[hit]) & n)*n;
+        vector& U = input_.spheres[i].U;
+        U -= 2*(U & n)*n;
+    }
+
+    forAllConstIters(endOf, iter)
+    {
+        sphere& s = input_.spheres[iter.key()];
+        s.x = iter.val() - s.U*dt;
+        handedOff_[iter.key()] = true;
+    }
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
 {
     const polyMesh& mesh = this->owner().mesh();
@@ -246,7 +420,8 @@ void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
                     {
                         mesh.faceCentres()[facei],
                         mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
-                        mesh.faces()[facei].points(mesh.points())
+                        mesh.faces()[facei].points(mesh.points()),
+                        patchLaw_[patch.index()]
                     }
                 );
             }
@@ -272,8 +447,13 @@ void Foam::CohesiveHardSphere<CloudType>::localWalls
     {
         const pointField& pts = referred[i].points();
         const vector area(referred[i].areaNormal(pts));
-        walls[nMesh + i] =
-            stepCollisions::wallFace{referred[i].centre(pts), area/mag(area), pts};
+        walls[nMesh + i] = stepCollisions::wallFace
+        {
+            referred[i].centre(pts),
+            area/mag(area),
+            pts,
+            patchLaw_[referred[i].patchIndex()]
+        };
     }
 
     const labelListList& dwfil = il_->dwfil();
@@ -309,7 +489,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         os  << walls.size();
         for (const stepCollisions::wallFace& w : walls)
         {
-            os  << w.centre << w.normal << w.points;
+            os  << w.centre << w.normal << w.points << w.law;
         }
         os  << cellWalls;
     }
@@ -329,7 +509,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         for (label i = 0; i < n; ++i)
         {
             stepCollisions::wallFace w;
-            is  >> w.centre >> w.normal >> w.points;
+            is  >> w.centre >> w.normal >> w.points >> w.law;
             all.append(w);
         }
         labelListList procCellWalls(is);
@@ -436,6 +616,26 @@ void Foam::CohesiveHardSphere<CloudType>::gather()
         keysBefore_.append(key);
         parcels_.append(&p);
     }
+
+    if (!Pstream::parRun())
+    {
+        if (handOff_)
+        {
+            unMirror
+            (
+                handOff_->keys(),
+                handOff_->fractions(),
+                handOff_->points(),
+                handOff_->normals(),
+                dt
+            );
+            handOff_->clearHits();
+        }
+        else
+        {
+            handedOff_ = boolList(input_.spheres.size(), false);
+        }
+    }
 }
 
 
@@ -529,6 +729,17 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         writeSpheres(os, input_.spheres);
         os  << input_.keys << input_.xEnd << input_.cellOf << exported_
             << seenKeys_ << seenAt_;
+        if (handOff_)
+        {
+            os  << handOff_->keys() << handOff_->fractions()
+                << handOff_->points() << handOff_->normals();
+            handOff_->clearHits();
+        }
+        else
+        {
+            os  << List<labelPair>() << scalarList() << pointField()
+                << vectorField();
+        }
     }
     pBufs.finishedSends();
 
@@ -547,6 +758,10 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
     keyTable exportedIndex;
     List<List<labelPair>> seenKeys(nProcs);
     List<List<point>> seenAt(nProcs);
+    DynamicList<labelPair> hitKeys;
+    DynamicList<scalar> hitFractions;
+    DynamicList<point> hitPoints;
+    DynamicList<vector> hitNormals;
 
     for (label proci = 0; proci < nProcs; ++proci)
     {
@@ -560,6 +775,10 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         const labelList cellOf(is);
         const labelList exported(is);
         is  >> seenKeys[proci] >> seenAt[proci];
+        hitKeys.append(List<labelPair>(is));
+        hitFractions.append(scalarList(is));
+        hitPoints.append(pointField(is));
+        hitNormals.append(vectorField(is));
 
         input_.keys.append(keys);
         input_.xEnd.append(xEnd);
@@ -571,6 +790,15 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         }
     }
     input_.offsets[nProcs] = input_.spheres.size();
+
+    unMirror
+    (
+        hitKeys,
+        hitFractions,
+        hitPoints,
+        hitNormals,
+        this->owner().solution().trackTime()
+    );
 
     const List<vector>& translations = periods_.translations();
     HashSet<labelPair, labelPair::Hash<>> imaged;
@@ -649,7 +877,7 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
             o.removed.append(local);
             mergedKeys_.append(step.key(i));
         }
-        else if (step.changed(i))
+        else if (step.changed(i) || handedOff_[i])
         {
             const sphere s(step.final(i));
             o.moved.append(local);
@@ -915,16 +1143,18 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
     agglomerations_ += step.agglomerations;
     repeats_ += step.repeats;
     wallCollisions_ += step.wallCollisions;
+    wallCaptures_ += step.wallCaptures;
 
     const label nParcels = returnReduce(this->owner().size(), sumOp<label>());
 
     Info<< "    cohesiveHardSphere: " << step.collisions << " collisions ("
         << step.bounces << " bounces, " << step.agglomerations
         << " agglomerations, " << step.repeats << " repeats), "
-        << step.wallCollisions << " wall collisions; cumulative "
+        << step.wallCollisions << " wall collisions (" << step.wallCaptures
+        << " captured, " << step.wallRepeats << " repeats); cumulative "
         << collisions_ << " collisions, " << agglomerations_
-        << " agglomerations, " << wallCollisions_ << " wall collisions"
-        << endl;
+        << " agglomerations, " << wallCollisions_ << " wall collisions, "
+        << wallCaptures_ << " wall captures" << endl;
 
     if (step.overlapping)
     {
@@ -944,7 +1174,8 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         OFstream& os = file_.file();
         os  << this->owner().db().time().timeName() << tab
             << collisions_ << tab << bounces_ << tab << agglomerations_ << tab
-            << repeats_ << tab << wallCollisions_ << tab << nParcels << endl;
+            << repeats_ << tab << wallCollisions_ << tab << nParcels << tab
+            << wallCaptures_ << endl;
     }
 
     if (this->writeTime())
@@ -954,6 +1185,7 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         this->setModelProperty("agglomerations", agglomerations_);
         this->setModelProperty("repeats", repeats_);
         this->setModelProperty("wallCollisions", wallCollisions_);
+        this->setModelProperty("wallCaptures", wallCaptures_);
     }
 }
 
@@ -969,6 +1201,10 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     law_(this->coeffDict()),
+    wallLaws_(),
+    patchLaw_(),
+    handOff_(nullptr),
+    handedOff_(),
     mover_(owner),
     injector_(owner, mover_),
     periods_(owner.mesh()),
@@ -987,7 +1223,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     cellStart_(),
     cellOrder_(),
     wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
-    step_(new stepCollisions(law_, *wallSource_)),
+    step_(new stepCollisions(law_, *wallSource_, wallLaws_)),
     outcomes_(Pstream::nProcs()),
     mergedKeys_(),
     injectedKeys_(),
@@ -996,6 +1232,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     agglomerations_(0),
     repeats_(0),
     wallCollisions_(0),
+    wallCaptures_(0),
     file_
     (
         owner.mesh(),
@@ -1013,7 +1250,9 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("agglomerations", agglomerations_);
     this->getModelProperty("repeats", repeats_);
     this->getModelProperty("wallCollisions", wallCollisions_);
+    this->getModelProperty("wallCaptures", wallCaptures_);
 
+    readWalls();
     collectMeshWalls();
 
     if (Pstream::parRun())
@@ -1032,7 +1271,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
         (
             const char* column
           : {"collisions", "bounces", "agglomerations", "repeats",
-             "wallCollisions", "parcels"}
+             "wallCollisions", "parcels", "wallCaptures"}
         )
         {
             os  << tab << column;
@@ -1050,6 +1289,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(cm),
     law_(cm.law_),
+    handOff_(nullptr),
     mover_(const_cast<CloudType&>(cm.owner())),
     injector_(const_cast<CloudType&>(cm.owner()), mover_),
     periods_(cm.periods_),
@@ -1141,8 +1381,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     (
         label* count
       : {&counts.collisions, &counts.bounces, &counts.agglomerations,
-         &counts.repeats, &counts.wallCollisions, &counts.overlapping,
-         &counts.capped}
+         &counts.repeats, &counts.wallCollisions, &counts.wallCaptures,
+         &counts.wallRepeats, &counts.overlapping, &counts.capped}
     )
     {
         reduce(*count, sumOp<label>());

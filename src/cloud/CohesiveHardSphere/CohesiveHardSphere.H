@@ -29,11 +29,17 @@ Description
     - particles that collided are moved by OpenFOAM's tracking to where
       their new paths end (ParcelMover); agglomerates replace their parents
       as new parcels (AgglomerateInjector);
-    - walls: a particle's surface, not its centre, touches a wall face
-      (smooth, restitution 1, no adhesion, as in the paper). A particle that
-      moves more than its radius towards a wall in one step reaches it with
-      its centre in the cloud's own tracking first, where the cloud's
-      patchInteractionModel acts (rebound with e = 1 matches).
+    - walls: a particle's surface, not its centre, touches a wall face, and
+      the wall law of its patch (cohesiveHardSphereWallLaw, from the walls
+      sub-dictionary and its per-patch overrides) decides the outcome;
+      without a walls dictionary the walls are smooth and elastic, as in
+      the paper. A particle that moves more than its radius towards a wall
+      in one step reaches it with its centre in the cloud's own tracking
+      first: patchInteractionModel cohesiveHardSphere hands that hit back
+      (CohesiveHardSphereWallInteraction), so that the same law acts at
+      the true contact; with a walls dictionary any other
+      patchInteractionModel is refused. (Without one, standardWallInteraction
+      rebound with e = 1 and mu = 0 is the smooth wall at the centre.)
 
     A decomposed run collides the whole cloud in one event sequence: every
     processor sends its particles, the wall faces near them and the
@@ -75,7 +81,18 @@ Usage
             agglomeration        on;
             cohesion             hamakerContact;
             hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
+            walls                                   // optional
+            {
+                e           0.9;
+                f           0.15;
+                cohesion    hamakerContact;
+                hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }
+                deposition  off;
+                roughness   0;
+                patches { lowerWall { e 0.5; } }    // optional
+            }
         }
+        patchInteractionModel cohesiveHardSphere;  // with walls
     }
     \endverbatim
 
@@ -91,6 +108,8 @@ SourceFiles
 #include "InteractionLists.H"
 #include "writeFile.H"
 #include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
+#include "CohesiveHardSphereWallInteraction.H"
 #include "stepCollisions.H"
 #include "periodicTranslations.H"
 #include "AgglomerateInjector.H"
@@ -121,6 +140,11 @@ private:
     // Private data types
 
         typedef stepCollisions::sphere sphere;
+
+        typedef CohesiveHardSphereWallInteraction
+        <
+            typename CloudType::kinematicCloudType
+        > wallInteraction;
 
         //- Wall faces near the step's spheres, by processor and cell
         class cellWallFaces;
@@ -175,6 +199,18 @@ private:
 
         //- The collision law
         const cohesiveHardSphereLaw law_;
+
+        //- The wall laws (none without a walls dictionary) and the law of
+        //  each patch (-1: smooth and elastic)
+        PtrList<cohesiveHardSphereWallLaw> wallLaws_;
+        labelList patchLaw_;
+
+        //- The patch interaction model that hands the tracking's wall hits
+        //  to this model (null when another is selected)
+        wallInteraction* handOff_;
+
+        //- Given spheres whose paths the tracking reflected at a wall
+        boolList handedOff_;
 
         //- Moves collided parcels and new agglomerates
         ParcelMover<CloudType> mover_;
@@ -240,6 +276,7 @@ private:
         label agglomerations_;
         label repeats_;
         label wallCollisions_;
+        label wallCaptures_;
 
         //- postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat
         functionObjects::writeFile file_;
@@ -257,8 +294,23 @@ private:
         //- Stop on parcels of more than one particle
         void checkParcel(const parcelType& p) const;
 
+        //- The wall laws of the walls dictionary, and of each wall patch
+        void readWalls();
+
         //- The wall faces of the mesh
         void collectMeshWalls();
+
+        //- Undo the reflections of the tracking's wall hits (keys, step
+        //  fractions, planes) in the step's spheres, so that their straight
+        //  paths are the unobstructed ones
+        void unMirror
+        (
+            const UList<labelPair>& keys,
+            const UList<scalar>& fractions,
+            const UList<point>& points,
+            const UList<vector>& normals,
+            const scalar dt
+        );
 
         //- Build il_ for at least this range, and the wall lists from it
         void buildInteractionLists(const scalar range);

@@ -13,11 +13,13 @@ License
 Foam::stepCollisions::stepCollisions
 (
     const cohesiveHardSphereLaw& law,
-    const wallSource& source
+    const wallSource& source,
+    const PtrList<cohesiveHardSphereWallLaw>& wallLaws
 )
 :
     law_(law),
     source_(source),
+    wallLaws_(wallLaws),
     deltaT_(0),
     nStart_(0)
 {}
@@ -209,14 +211,35 @@ void Foam::stepCollisions::queueWall
     const wallFace& wf = source_.walls()[w];
 
     const point x(positionAt(i, t));
+    const scalar un = s.U & wf.normal;
+
+    // A wall law leaves a captured sphere moving along the wall: its
+    // round-off approach is none
+    if (wf.law >= 0 && !(un > 1e-12*mag(s.U)))
+    {
+        return;
+    }
+
     const scalar tau = wallContactTime
     (
         (x - wf.centre) & wf.normal,
-        s.U & wf.normal,
+        un,
         s.r
     );
 
     if (tau < 0 || t + tau > deltaT_)
+    {
+        return;
+    }
+
+    // The law left the sphere at most moving along the plane it just hit
+    // (of this face or a neighbour within it): no round-off re-collision
+    if
+    (
+        lastWallTime_[i] == t
+     && (wf.normal & source_.walls()[lastWall_[i]].normal) > 1 - 1e-9
+     && ((x - wf.centre) & wf.normal) > -s.r*(1 + 1e-9)
+    )
     {
         return;
     }
@@ -311,6 +334,8 @@ void Foam::stepCollisions::collidePair(const event& ev)
         key_.append(key);
         lastPartner_.append(-1);
         lastTime_.append(-1);
+        lastWall_.append(-1);
+        lastWallTime_.append(-1);
         pathItem_.append(-1);
 
         successor_[a] = k;
@@ -362,12 +387,33 @@ void Foam::stepCollisions::collideWall(const event& ev)
         return;
     }
 
-    const vector& n = source_.walls()[ev.wall].normal;
+    const wallFace& wf = source_.walls()[ev.wall];
+    const vector& n = wf.normal;
     sphere& s = spheres_[a];
-
-    // Smooth wall, restitution 1: the normal velocity reverses, the spin stays
     s.x = positionAt(a, t);
-    s.U -= 2*(s.U & n)*n;
+
+    if (wf.law < 0)
+    {
+        // Smooth wall, restitution 1: the normal velocity reverses, the
+        // spin stays
+        s.U -= 2*(s.U & n)*n;
+    }
+    else
+    {
+        const cohesiveHardSphereWallLaw::outcome result
+        (
+            wallLaws_[wf.law].collide(s, n)
+        );
+        s.U = result.p.U;
+        s.omega = result.p.omega;
+        counts_.wallRepeats += result.repeats;
+        if (result.captured)
+        {
+            ++counts_.wallCaptures;
+        }
+        lastWall_[a] = ev.wall;
+        lastWallTime_[a] = t;
+    }
     tLast_[a] = t;
     ++version_[a];
     ++nCollided_[a];
@@ -404,12 +450,18 @@ void Foam::stepCollisions::run
     tLast_.setSize(n, scalar(0));
     lastTime_.clear();
     lastTime_.setSize(n, scalar(-1));
+    lastWallTime_.clear();
+    lastWallTime_.setSize(n, scalar(-1));
     for (DynamicList<label>* l : {&version_, &nCollided_})
     {
         l->clear();
         l->setSize(n, label(0));
     }
-    for (DynamicList<label>* l : {&successor_, &lastPartner_, &pathItem_})
+    for
+    (
+        DynamicList<label>* l
+      : {&successor_, &lastPartner_, &lastWall_, &pathItem_}
+    )
     {
         l->clear();
         l->setSize(n, label(-1));

@@ -34,8 +34,10 @@ Description
 
     Walls are planes of wall faces: a sphere hits a wall face when its
     surface (not its centre) reaches the face's plane at a point within the
-    face polygon, widened by the sphere's radius; it rebounds smoothly with
-    restitution 1, keeping its spin (Kosinski & Hoffmann, Section 7).
+    face polygon, widened by the sphere's radius. The face's wall law
+    (cohesiveHardSphereWallLaw) decides the outcome; a face without one
+    rebounds the sphere smoothly with restitution 1, keeping its spin
+    (Kosinski & Hoffmann, Section 7).
 
     Each sphere carries a key unique over all processors (origProc,
     origId); an agglomerate has the smallest key of its parents, and
@@ -58,6 +60,8 @@ SourceFiles
 #define stepCollisions_H
 
 #include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
+#include "PtrList.H"
 #include "sweptBoxGrid.H"
 #include "DynamicList.H"
 #include "pointField.H"
@@ -98,6 +102,9 @@ public:
             vector normal;
 
             pointField points;
+
+            //- Index of the face's wall law; -1: smooth and elastic
+            label law;
         };
 
         //- Walls a sphere may touch: supplied by the cloud (or a test)
@@ -122,6 +129,12 @@ public:
             label agglomerations = 0;
             label repeats = 0;
             label wallCollisions = 0;
+
+            //- Wall collisions that the wall law captured
+            label wallCaptures = 0;
+
+            //- Immediate re-collisions with walls
+            label wallRepeats = 0;
 
             //- Collisions of pairs that overlapped when found
             label overlapping = 0;
@@ -170,6 +183,9 @@ private:
 
         const wallSource& source_;
 
+        //- The wall laws the wall faces refer to
+        const PtrList<cohesiveHardSphereWallLaw>& wallLaws_;
+
         //- Step length [s]
         scalar deltaT_;
 
@@ -206,6 +222,11 @@ private:
         //  pair the law left approaching, as with agglomeration off)
         DynamicList<label> lastPartner_;
         DynamicList<scalar> lastTime_;
+
+        //- The last wall face and time of each sphere's wall collision (no
+        //  re-collision with the wall's plane that the law left it on)
+        DynamicList<label> lastWall_;
+        DynamicList<scalar> lastWallTime_;
 
         //- Items of the grid: the given spheres, their images, then the
         //  spheres whose paths changed
@@ -275,12 +296,13 @@ public:
 
     // Constructors
 
-        //- Construct for a law and the walls; run() takes the spheres of
-        //  each step (the lists are kept for their storage)
+        //- Construct for a law, the walls and their laws; run() takes the
+        //  spheres of each step (the lists are kept for their storage)
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
-            const wallSource& source
+            const wallSource& source,
+            const PtrList<cohesiveHardSphereWallLaw>& wallLaws
         );
 
 

@@ -8,6 +8,7 @@ License
 
 #include "cohesionModel.H"
 #include "mathematicalConstants.H"
+#include "coeffReaders.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -47,6 +48,28 @@ Foam::scalar Foam::cohesionModel::effectiveModulus
 )
 {
     return E/(2*(1 - sqr(nu)));
+}
+
+
+Foam::scalar Foam::cohesionModel::contactModulus
+(
+    const scalar E,
+    const scalar nu,
+    const dictionary* particleMaterial
+)
+{
+    if (!particleMaterial)
+    {
+        return effectiveModulus(E, nu);
+    }
+
+    using namespace coeffReaders;
+    const scalar Ep =
+        getScalar(*particleMaterial, "youngsModulus", above(0));
+    const scalar nup =
+        getScalar(*particleMaterial, "poissonsRatio", open(-1, 0.5));
+
+    return 1/((1 - sqr(nu))/E + (1 - sqr(nup))/Ep);
 }
 
 

@@ -13,7 +13,10 @@ Description
     hard-sphere collision model (Kosinski & Hoffmann 2010, Eq. 5): the
     time-integrated attraction between two spheres during one collision.
     A law knows nothing of clouds: it sees the pair's effective mass and
-    radius and its normal approach speed only.
+    radius and its normal approach speed only. The same laws serve the
+    particle-wall contact (cohesiveHardSphereWallLaw), with the wall as a
+    body of infinite mass and radius (m* = m, r* = r); their E and nu are
+    then the wall's, and the particle's are given apart (particleMaterial).
 
     Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs; each
     law reads its coefficients from a sub-dictionary <law>Coeffs:
@@ -74,8 +77,8 @@ public:
         autoPtr,
         cohesionModel,
         dictionary,
-        (const dictionary& coeffs),
-        (coeffs)
+        (const dictionary& coeffs, const dictionary* particleMaterial),
+        (coeffs, particleMaterial)
     );
 
 
@@ -94,8 +97,14 @@ public:
     // Selectors
 
         //- Select the law named by the keyword 'cohesion' in coeffs (the
-        //  cohesiveHardSphereCoeffs dictionary)
-        static autoPtr<cohesionModel> New(const dictionary& coeffs);
+        //  cohesiveHardSphereCoeffs dictionary, or its walls dictionary
+        //  with the particles' material: a dictionary holding
+        //  youngsModulus and poissonsRatio, read where a law needs them)
+        static autoPtr<cohesionModel> New
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial = nullptr
+        );
 
 
     //- Destructor
@@ -103,6 +112,9 @@ public:
 
 
     // Member Functions
+
+        //- Names of the laws that can be selected
+        static wordList lawNames();
 
         //- The sub-dictionary <law>Coeffs of coeffs
         static const dictionary& lawCoeffs
@@ -114,6 +126,18 @@ public:
         //- Effective Young's modulus of two spheres of one material,
         //  E* = [2 (1 - nu^2)/E]^-1 [Pa]
         static scalar effectiveModulus(const scalar E, const scalar nu);
+
+        //- Effective Young's modulus of a law whose coefficients give E
+        //  and nu: of a pair of particles of that material without
+        //  particleMaterial, else of the wall of E, nu against the
+        //  particle of particleMaterial's youngsModulus Ep and
+        //  poissonsRatio nup, [(1 - nu^2)/E + (1 - nup^2)/Ep]^-1 [Pa]
+        static scalar contactModulus
+        (
+            const scalar E,
+            const scalar nu,
+            const dictionary* particleMaterial
+        );
 
         //- Tabor parameter (rEff w^2/(E*^2 Dc^3))^(1/3) of a Hamaker
         //  adhesion of constant A at contact separation Dc, with the work

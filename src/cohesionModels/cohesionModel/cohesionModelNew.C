@@ -10,9 +10,16 @@ License
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
+Foam::wordList Foam::cohesionModel::lawNames()
+{
+    return dictionaryConstructorTablePtr_->sortedToc();
+}
+
+
 Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
 (
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const dictionary* particleMaterial
 )
 {
     const word lawName(coeffs.get<word>("cohesion", keyType::LITERAL));
@@ -34,7 +41,7 @@ Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
 
     Info<< "Selecting cohesion model " << lawName << endl;
 
-    return autoPtr<cohesionModel>(cstrIter()(coeffs));
+    return autoPtr<cohesionModel>(cstrIter()(coeffs, particleMaterial));
 }
 
 

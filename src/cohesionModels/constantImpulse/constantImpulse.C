@@ -26,19 +26,16 @@ namespace cohesionModels
 
 Foam::cohesionModels::constantImpulse::constantImpulse
 (
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const dictionary*
 )
 :
-    Jnc_
-    (
-        coeffReaders::getScalar
-        (
-            lawCoeffs(coeffs, typeName),
-            "Jnc",
-            coeffReaders::atLeast(0)
-        )
-    )
-{}
+    Jnc_(0)
+{
+    const dictionary& dict = lawCoeffs(coeffs, typeName);
+    coeffReaders::checkKeys(dict, {"Jnc"});
+    Jnc_ = coeffReaders::getScalar(dict, "Jnc", coeffReaders::atLeast(0));
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

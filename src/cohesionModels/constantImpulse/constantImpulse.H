@@ -47,7 +47,7 @@ class constantImpulse
     // Private data
 
         //- The cohesive impulse [N s]
-        const scalar Jnc_;
+        scalar Jnc_;
 
 
 public:
@@ -59,7 +59,11 @@ public:
     // Constructors
 
         //- Construct from the cohesiveHardSphereCoeffs dictionary
-        explicit constantImpulse(const dictionary& coeffs);
+        constantImpulse
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial
+        );
 
 
     //- Destructor

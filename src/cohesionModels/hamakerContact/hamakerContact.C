@@ -24,11 +24,14 @@ namespace cohesionModels
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cohesionModels::hamakerContact::hamakerContact(const dictionary& coeffs)
+Foam::cohesionModels::hamakerContact::hamakerContact
+(
+    const dictionary& coeffs,
+    const dictionary* particleMaterial
+)
 :
     A_(0),
-    E_(0),
-    nu_(0),
+    EEff_(0),
     Dc_(0),
     Ct_(0)
 {
@@ -36,9 +39,12 @@ Foam::cohesionModels::hamakerContact::hamakerContact(const dictionary& coeffs)
     using namespace coeffReaders;
     const dictionary& dict = lawCoeffs(coeffs, typeName);
 
+    checkKeys(dict, {"A", "E", "nu", "Dc", "Ct"});
+
     A_ = getScalar(dict, "A", atLeast(0));
-    E_ = getScalar(dict, "E", above(0));
-    nu_ = getScalar(dict, "nu", open(-1, 0.5));
+    const scalar E = getScalar(dict, "E", above(0));
+    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
+    EEff_ = contactModulus(E, nu, particleMaterial);
 
     // The paper fixes these two: 0.2 nm (Israelachvili) and 1.43
     Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
@@ -47,12 +53,6 @@ Foam::cohesionModels::hamakerContact::hamakerContact(const dictionary& coeffs)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-Foam::scalar Foam::cohesionModels::hamakerContact::EEff() const
-{
-    return effectiveModulus(E_, nu_);
-}
-
 
 Foam::cohesionModel::impulse Foam::cohesionModels::hamakerContact::Jnc
 (

@@ -19,7 +19,9 @@ Description
     Ct = 1.43 is the paper's value. Johnson's Hertz duration of the whole
     impact (compression and recovery) has 2.87, twice as much: Ct is kept a
     coefficient so that either reading can be run. Both particles are of
-    one material, so E* = E/(2 (1 - nu^2)).
+    one material, so E* = E/(2 (1 - nu^2)); at a wall (m* = m, r* = r, the
+    sphere-plane force A r/(6 Dc^2)) E and nu are the wall's and
+    E* = [(1 - nu^2)/E + (1 - nup^2)/Ep]^-1 with the particle's Ep, nup.
 
     \verbatim
     cohesion        hamakerContact;
@@ -63,11 +65,8 @@ class hamakerContact
         //- Hamaker constant [J]
         scalar A_;
 
-        //- Young's modulus [Pa]
-        scalar E_;
-
-        //- Poisson ratio [-]
-        scalar nu_;
+        //- Effective Young's modulus of the contact [Pa]
+        scalar EEff_;
 
         //- Surface separation at contact [m]
         scalar Dc_;
@@ -85,7 +84,11 @@ public:
     // Constructors
 
         //- Construct from the cohesiveHardSphereCoeffs dictionary
-        explicit hamakerContact(const dictionary& coeffs);
+        hamakerContact
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial
+        );
 
 
     //- Destructor
@@ -94,8 +97,11 @@ public:
 
     // Member Functions
 
-        //- Effective Young's modulus of two spheres of this material [Pa]
-        scalar EEff() const;
+        //- Effective Young's modulus of the contact [Pa]
+        scalar EEff() const
+        {
+            return EEff_;
+        }
 
         //- Jn,c = tc F (Eq. 31), with tc of Eq. 29
         virtual impulse Jnc

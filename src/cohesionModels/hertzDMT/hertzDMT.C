@@ -277,11 +277,14 @@ scalar stickingSpeed(const reducedContact& contact)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cohesionModels::hertzDMT::hertzDMT(const dictionary& coeffs)
+Foam::cohesionModels::hertzDMT::hertzDMT
+(
+    const dictionary& coeffs,
+    const dictionary* particleMaterial
+)
 :
     A_(0),
-    E_(0),
-    nu_(0),
+    EEff_(0),
     Dc_(0),
     e_(0),
     alpha_(0),
@@ -297,9 +300,12 @@ Foam::cohesionModels::hertzDMT::hertzDMT(const dictionary& coeffs)
     using namespace coeffReaders;
     const dictionary& dict = lawCoeffs(coeffs, typeName);
 
+    checkKeys(dict, {"A", "E", "nu", "Dc"});
+
     A_ = getScalar(dict, "A", atLeast(0));
-    E_ = getScalar(dict, "E", above(0));
-    nu_ = getScalar(dict, "nu", open(-1, 0.5));
+    const scalar E = getScalar(dict, "E", above(0));
+    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
+    EEff_ = contactModulus(E, nu, particleMaterial);
     Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
 
     // No finite damping gives e = 0
@@ -467,12 +473,6 @@ void Foam::cohesionModels::hertzDMT::report
 Foam::scalar Foam::cohesionModels::hertzDMT::tsujiAlpha(const scalar e)
 {
     return dampingFor(e);
-}
-
-
-Foam::scalar Foam::cohesionModels::hertzDMT::EEff() const
-{
-    return effectiveModulus(E_, nu_);
 }
 
 

@@ -121,11 +121,8 @@ private:
         //- Hamaker constant [J]
         scalar A_;
 
-        //- Young's modulus [Pa]
-        scalar E_;
-
-        //- Poisson ratio [-]
-        scalar nu_;
+        //- Effective Young's modulus of the contact [Pa]
+        scalar EEff_;
 
         //- Surface separation at contact [m]
         scalar Dc_;
@@ -183,7 +180,11 @@ public:
     // Constructors
 
         //- Construct from the cohesiveHardSphereCoeffs dictionary
-        explicit hertzDMT(const dictionary& coeffs);
+        hertzDMT
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial
+        );
 
 
     //- Destructor
@@ -198,8 +199,12 @@ public:
         //  pair model hertzDMT too
         static scalar tsujiAlpha(const scalar e);
 
-        //- Effective Young's modulus of two spheres of this material [Pa]
-        scalar EEff() const;
+        //- Effective Young's modulus of the contact (of two particles, or
+        //  of particle and wall) [Pa]
+        scalar EEff() const
+        {
+            return EEff_;
+        }
 
         //- Speed unit V of a pair [m/s]
         scalar speedUnit(const scalar mEff, const scalar rEff) const;

@@ -23,7 +23,11 @@ namespace cohesionModels
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::cohesionModels::noCohesion::noCohesion(const dictionary&)
+Foam::cohesionModels::noCohesion::noCohesion
+(
+    const dictionary&,
+    const dictionary*
+)
 {}
 
 

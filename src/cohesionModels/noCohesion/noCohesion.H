@@ -49,7 +49,11 @@ public:
     // Constructors
 
         //- Construct from the cohesiveHardSphereCoeffs dictionary
-        explicit noCohesion(const dictionary& coeffs);
+        noCohesion
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial
+        );
 
 
     //- Destructor

@@ -1,0 +1,210 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::cohesiveHardSphereWallLaw
+
+Description
+    The particle-wall collision by the impulse equations of Kosinski &
+    Hoffmann (2010), with the wall a body of infinite mass and radius at
+    rest: m* = m, r* = r, G0 = U (cohesiveHardSphereLaw's arithmetic with
+    the wall's coefficients). n is the wall's outward unit normal, from the
+    particle to the wall, so the particle approaches when n.U > 0:
+    - Jn = Jn,a + Jn,c, Jn,a = -m (1 + e) n.U, Jn,c from the wall's
+      cohesion law (hamakerContact: the sphere-plane force A r/(6 Dc^2)
+      over the Hertz time of particle against wall material);
+    - slip of the contact point Gct0 = U - (n.U) n + r omega^n; sliding
+      throughout when f (|Jn,a| + Jn,c) < (2/7) m |Gct0|, then
+      Jt = -f (|Jn,a| + Jn,c), otherwise sticking, Jt = -(2/7) m |Gct0|
+      (the slip stops: Crowe et al.'s wall relations);
+    - U += J/m, omega += r (n^J)/I;
+    - the wall captures the particle when Jn,c > m e n.U (Eq. 20) and,
+      when sliding under tangentialCriterion paper (the pair law's), also
+      by Eq. 21; a sliding particle that passes Eq. 20 only leaves still
+      approaching and is collided again at once, as a pair is.
+
+    A captured particle with deposition off is counted and stays in
+    flight: it keeps the exchange's velocity less any approach to the
+    wall, so that it moves along the wall. (Deposition on, the captured
+    particle fixed to the wall, and roughness > 0 are not implemented yet
+    and are refused.)
+
+    The particle's own Young's modulus and Poisson ratio come from the
+    cloud's constantProperties (youngsModulus, poissonsRatio); the wall's
+    from the law's <law>Coeffs (E, nu). A pair law that gives the
+    particles another E or nu is refused.
+
+    Usage, in the cohesiveHardSphereCoeffs dictionary:
+    \verbatim
+    walls
+    {
+        e            0.9;            // particle-wall restitution [-], [0, 1]
+        f            0.15;           // particle-wall friction [-], >= 0
+        cohesion     hamakerContact; // none | hamakerContact | hertzDMT | constantImpulse
+        hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }  // A particle-wall; E, nu of the wall
+        deposition   off;            // off: a captured particle stays in flight
+        roughness    0;              // [deg]; 0: smooth
+        patches { lowerWall { e 0.5; } }   // overrides by patch or group name
+    }
+    \endverbatim
+
+SourceFiles
+    cohesiveHardSphereWallLaw.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef cohesiveHardSphereWallLaw_H
+#define cohesiveHardSphereWallLaw_H
+
+#include "cohesiveHardSphereLaw.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                  Class cohesiveHardSphereWallLaw Declaration
+\*---------------------------------------------------------------------------*/
+
+class cohesiveHardSphereWallLaw
+{
+public:
+
+    // Public data types
+
+        typedef cohesiveHardSphereLaw::sphere sphere;
+        typedef cohesiveHardSphereLaw::exchange exchange;
+
+        //- The result of one wall collision, repeats included
+        struct outcome
+        {
+            //- The wall captured the particle (Eqs. 20, 21)
+            bool captured;
+
+            //- Regime of the first exchange
+            bool sliding;
+
+            //- Impulses and contact times summed over all exchanges
+            scalar Jna;
+            scalar Jnc;
+            scalar Jt;
+            scalar tc;
+
+            //- Immediate re-collisions (paper reading of Eq. 21)
+            label repeats;
+
+            //- The particle after the collision
+            sphere p;
+        };
+
+
+private:
+
+    // Private data
+
+        //- Particle-wall normal restitution [-]
+        scalar e_;
+
+        //- Particle-wall friction coefficient [-]
+        scalar f_;
+
+        //- Eq. 21 in or out of the capture decision (the pair law's)
+        cohesiveHardSphereLaw::tangentialCriterionType tangentialCriterion_;
+
+        //- The particle-wall cohesion law
+        autoPtr<cohesionModel> cohesion_;
+
+
+    // Private Member Functions
+
+        //- Stop where the pair law gives the particles another E or nu
+        //  than material
+        static void checkParticleMaterial
+        (
+            const dictionary& pairCoeffs,
+            const dictionary& material
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the walls coefficients (the walls dictionary,
+        //  or a patch's from coeffsFor), the cohesiveHardSphereCoeffs
+        //  dictionary and the particles' material (the cloud's
+        //  constantProperties)
+        cohesiveHardSphereWallLaw
+        (
+            const dictionary& wallCoeffs,
+            const dictionary& pairCoeffs,
+            const dictionary& material
+        );
+
+
+    // Static Member Functions
+
+        //- The keywords of a wall's coefficients (with patches: of walls)
+        static wordList keywords(const bool withPatches);
+
+        //- The coefficients of a patch of this name and these groups: the
+        //  walls dictionary overridden by the entry of patches that names
+        //  the patch, else by the first that names one of its groups
+        static dictionary coeffsFor
+        (
+            const dictionary& walls,
+            const word& patchName,
+            const wordList& groups
+        );
+
+
+    // Member Functions
+
+        scalar e() const
+        {
+            return e_;
+        }
+
+        scalar f() const
+        {
+            return f_;
+        }
+
+        const cohesionModel& cohesion() const
+        {
+            return *cohesion_;
+        }
+
+        //- Slip velocity of the contact point on the wall
+        static vector Gct(const sphere& p, const vector& n);
+
+        //- One impulse exchange of a particle approaching the wall
+        exchange impulse(const sphere& p, const vector& n) const;
+
+        //- Apply the exchange to the particle
+        static void apply(const exchange& ex, const vector& n, sphere& p);
+
+        //- The whole collision of a particle touching the wall of outward
+        //  unit normal n and approaching it (n.U > 0)
+        outcome collide(const sphere& p, const vector& n) const;
+
+        //- Normal approach speed below which Eq. 20 captures a particle of
+        //  mass m and radius r [m/s]
+        scalar criticalSpeed(const scalar m, const scalar r) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,347 @@
+"""The particle-wall law (cohesiveHardSphereWallLaw): through the calculator
+against closed forms (head-on restitution, the critical wall-sticking speed
+of the pair formula with m* = m, r* = r, Crowe et al.'s oblique slide and
+stick) and the independent implementation (reference_law.collide_wall); its
+bad inputs; and in the cloud, a single particle on a wall giving the same
+rebound, spin, position and capture from 0.1 to 10 radii per step.
+
+Tolerances: as test_law.py (1e-14 for one or two operations, 1e-10 against
+the independent implementation); the cloud runs against each other to 1e-9
+of the speeds and of the box size.
+"""
+import copy
+import math
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import cohesive_collide as cc
+import foam_lagrangian as fl
+import reference_law as ref
+from test_cloud import TUTORIAL, set_entry, spheres_of
+
+WALLS = cc.WALL_COEFFS
+MATERIAL = cc.PARTICLE_MATERIAL
+DOWN = (0.0, -1.0, 0.0)     # outward normal of a wall below
+
+
+def pair_coeffs(walls=WALLS, **changes):
+    c = copy.deepcopy(cc.PAPER_COEFFS)
+    c.update(changes)
+    c["walls"] = copy.deepcopy(walls)
+    return c
+
+
+def walls_with(**changes):
+    w = copy.deepcopy(WALLS)
+    for key, value in changes.items():
+        if key in ("A", "E", "nu", "Dc", "Ct"):
+            w["hamakerContactCoeffs"][key] = value
+        elif key == "Jnc":
+            w.setdefault("constantImpulseCoeffs", {})["Jnc"] = value
+        else:
+            w[key] = value
+    return w
+
+
+def one(walls, hit, **changes):
+    return cc.run_walls(pair_coeffs(walls, **changes), [hit])[0]
+
+
+# ------------------------------------------------------------ closed forms
+
+@pytest.mark.parametrize("e", [0.0, 0.5, 1.0])
+def test_head_on_rebound_is_e_without_cohesion(e):
+    walls = walls_with(cohesion="none", e=e)
+    r = one(walls, cc.wall_hit(10e-6, DOWN, (0, -0.2, 0)))
+    # e = 0 leaves it at rest on the wall: Eq. 20's equality, no capture
+    assert r["outcome"] == "bounce"
+    np.testing.assert_allclose(r["U"], [0, 0.2 * e, 0], rtol=1e-14, atol=1e-17)
+    np.testing.assert_array_equal(r["omega"], [0, 0, 0])
+
+
+def test_head_on_rebound_with_a_constant_cohesive_impulse():
+    """U'n = -e un + Jnc/m (Eq. 4 with m* = m)."""
+    Jnc = 1e-13
+    walls = walls_with(cohesion="constantImpulse", Jnc=Jnc)
+    m = cc.sphere_mass(10e-6, 2200)
+    r = one(walls, cc.wall_hit(10e-6, DOWN, (0, -0.2, 0)))
+    assert r["outcome"] == "bounce"
+    np.testing.assert_allclose(r["U"][1], 0.8 * 0.2 - Jnc / m, rtol=1e-13)
+    assert r["Jnc"] == Jnc
+
+
+@pytest.mark.parametrize("d", [10e-6, 15e-6])
+def test_critical_wall_sticking_speed_is_the_pair_formula_with_m_and_r(d):
+    """Head-on (no slip: Eq. 20 alone decides): captured below the pair's
+    closed form with m* = m, r* = r, the sphere-plane force A r/(6 Dc^2)
+    and E* of particle against wall; bounced above."""
+    v = cc.wall_critical_speed(d, 2200)
+    hits = [cc.wall_hit(d, DOWN, (0, -s * v, 0)) for s in (1 - 1e-6, 1 + 1e-6)]
+    below, above = cc.run_walls(pair_coeffs(), hits)
+    assert below["outcome"] == "captured" and above["outcome"] == "bounce"
+    # Captured: it stays in flight at rest on the wall (deposition off)
+    np.testing.assert_allclose(below["U"], 0, atol=1e-15)
+    # The particle's own E and nu enter: a softer particle sticks faster
+    soft = dict(MATERIAL, youngsModulus=MATERIAL["youngsModulus"] / 10)
+    coeffs = pair_coeffs()
+    coeffs["hamakerContactCoeffs"]["E"] = soft["youngsModulus"]
+    r = cc.run_walls(coeffs, hits[1:], material=soft)[0]
+    assert r["outcome"] == "captured"
+    assert cc.wall_critical_speed(d, 2200, material=soft) > (1 + 1e-6) * v
+
+
+def crowe(u, v, omega, r, e, f):
+    """Crowe et al.'s 2-D particle-wall relations for a wall below, slip
+    u + r omega of the contact point: (sliding, u', v', omega')."""
+    slip = u + r * omega
+    eps = math.copysign(1.0, slip)
+    if 2 * abs(slip) > 7 * f * (1 + e) * v:
+        return True, u - eps * f * (1 + e) * v, e * v, omega - 2.5 * eps * f * (1 + e) * v / r
+    u2 = 5.0 / 7.0 * (u - 0.4 * r * omega)
+    return False, u2, e * v, -u2 / r
+
+
+@pytest.mark.parametrize("u,omega", [(0.5, 0.0), (0.02, 0.0), (-0.4, 3e4), (0.01, -1e3)])
+def test_oblique_slide_and_stick_are_crowes_wall_relations(u, omega):
+    e, f, d, v = 0.7, 0.3, 10e-6, 0.1
+    walls = walls_with(cohesion="none", e=e, f=f)
+    r = one(walls, cc.wall_hit(d, DOWN, (u, -v, 0), (0, 0, omega)))
+    sliding, u2, v2, w2 = crowe(u, v, omega, d / 2, e, f)
+    assert r["regime"] == ("slide" if sliding else "stick")
+    np.testing.assert_allclose(r["U"], [u2, v2, 0], rtol=1e-13, atol=1e-15)
+    np.testing.assert_allclose(r["omega"], [0, 0, w2], rtol=1e-12, atol=1e-9)
+
+
+def random_hits(rng, count):
+    hits = []
+    for _ in range(count):
+        n = rng.normal(size=3)
+        n /= np.linalg.norm(n)
+        speed = 10 ** rng.uniform(-3, 0)
+        U = rng.normal(size=3) * speed
+        U += (abs(n @ U) + 0.1 * speed - n @ U) * n    # approaching
+        hits.append(cc.wall_hit(rng.uniform(2e-6, 40e-6), n, U,
+                                rng.normal(size=3) * speed / 10e-6,
+                                rho=rng.uniform(1000, 8000)))
+    return hits
+
+
+WALL_SETS = [
+    walls_with(),
+    walls_with(cohesion="none"),
+    walls_with(cohesion="constantImpulse", Jnc=1e-13),
+    walls_with(f=0.0),
+    walls_with(e=0.3, f=0.5, Ct=2.87),
+]
+
+
+@pytest.mark.parametrize("criterion", ["paper", "none"])
+@pytest.mark.parametrize("walls", WALL_SETS, ids=range(len(WALL_SETS)))
+def test_against_independent_implementation(walls, criterion):
+    rng = np.random.default_rng(7)
+    hits = random_hits(rng, 40)
+    coeffs = pair_coeffs(walls, tangentialCriterion=criterion)
+    outcomes = set()
+    for hit, got in zip(hits, cc.run_walls(coeffs, hits)):
+        want = ref.collide_wall(coeffs, walls, MATERIAL, hit)
+        outcomes.add(got["outcome"])
+        assert got["outcome"] == want["outcome"]
+        assert got["regime"] == want["regime"] and got["repeats"] == want["repeats"]
+        for k in ("Jna", "Jnc", "Jt", "tc"):
+            assert got[k] == pytest.approx(want[k], rel=1e-10, abs=1e-30)
+        scale = np.linalg.norm(hit["U"])
+        np.testing.assert_allclose(got["U"], want["U"], rtol=0, atol=1e-10 * scale)
+        np.testing.assert_allclose(got["omega"], want["omega"], rtol=0,
+                                   atol=1e-10 * scale / (hit["d"] / 2))
+    if walls["cohesion"] == "hamakerContact":
+        assert outcomes == {"bounce", "captured"}
+
+
+def test_patch_override_replaces_the_walls_coefficients():
+    walls = walls_with(patches={"lowerWall": {"e": 0.5}})
+    hit = cc.wall_hit(10e-6, DOWN, (0, -1.0, 0))
+    plain, lower = cc.run_walls(pair_coeffs(walls), [hit, dict(hit, patch="lowerWall")])
+    m = cc.sphere_mass(10e-6, 2200)
+    assert plain["Jna"] == pytest.approx(-m * 1.8, rel=1e-14)
+    assert lower["Jna"] == pytest.approx(-m * 1.5, rel=1e-14)
+
+
+# -------------------------------------------------------------- bad inputs
+
+def error_of(coeffs, material=MATERIAL):
+    with pytest.raises(cc.CalculatorError) as info:
+        cc.run_walls(coeffs, [cc.wall_hit(10e-6, DOWN, (0, -0.1, 0))], material=material)
+    assert info.value.returncode == 1 and "FOAM FATAL" in info.value.stderr
+    return " ".join(info.value.stderr.split())
+
+
+@pytest.mark.parametrize("key,value,allowed", [
+    ("e", 1.2, "[0, 1]"), ("f", -0.1, "[0, inf)"), ("roughness", -1, "[0, 90]"),
+    ("A", -1e-19, "[0, inf)"), ("E", 0.0, "(0, inf)"), ("nu", 0.5, "(-1, 0.5)"),
+])
+def test_bad_wall_values_name_keyword_value_and_range(key, value, allowed):
+    msg = error_of(pair_coeffs(walls_with(**{key: value})))
+    assert f"Bad value of keyword '{key}'" in msg and allowed in msg
+
+
+@pytest.mark.parametrize("where,key", [
+    ((), "walls_"), (("walls",), "restitution"), (("walls", "hamakerContactCoeffs"), "Ctt"),
+    (("hamakerContactCoeffs",), "Dcc"),
+])
+def test_unknown_keywords_are_refused(where, key):
+    coeffs = pair_coeffs()
+    d = coeffs
+    for k in where:
+        d = d[k]
+    d[key] = 1.0
+    msg = error_of(coeffs)
+    assert f"Unknown keyword '{key}'" in msg and "allowed are" in msg
+
+
+def test_unknown_keyword_of_a_patch_override_is_refused():
+    msg = error_of(pair_coeffs(walls_with(patches={"lowerWall": {"ee": 0.5}})))
+    assert "Unknown keyword 'ee'" in msg
+
+
+@pytest.mark.parametrize("key,value,text", [
+    ("deposition", "on", "deposition = on is not implemented"),
+    ("roughness", 3, "roughness = 3 is not implemented"),
+    ("deposition", "maybe", "is not one of on/off"),
+])
+def test_what_is_not_there_yet_is_refused(key, value, text):
+    assert text in error_of(pair_coeffs(walls_with(**{key: value})))
+
+
+@pytest.mark.parametrize("key", ["youngsModulus", "poissonsRatio"])
+def test_particle_material_disagreeing_with_the_pair_law_is_refused(key):
+    material = dict(MATERIAL)
+    material[key] *= 1.01
+    msg = error_of(pair_coeffs(), material)
+    assert f"The particles' {key}" in msg and "disagrees with" in msg
+
+
+def test_wall_law_without_particle_material_is_refused():
+    msg = error_of(pair_coeffs(), material={})
+    assert "youngsModulus" in msg
+
+
+# ------------------------------------------------------------------- cloud
+
+R1 = 7.5e-6           # particle 1 of the Fig. 4 box, 15 um
+
+
+def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardSphere"):
+    """The Fig. 4 box with particle 1 at (200, y0) um moving at U towards
+    the bottom wall, particle 2 at rest far away, the walls law on."""
+    shutil.copytree(os.path.join(TUTORIAL, "classic"), directory)
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    text = text.replace("U0              (0.07 0 0);", "U0              (%r %r 0);" % U)
+    text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
+    text = text.replace("cohesion             none;",
+                        "cohesion             none;\n        walls\n        {\n"
+                        + cc.foam_dict(walls, "            ") + "\n        }")
+    text = text.replace("patchInteractionModel standardWallInteraction;",
+                        "patchInteractionModel %s;" % interaction)
+    with open(props, "w") as fh:
+        fh.write(text)
+    for name, x in (("particle1Positions", (2e-4, y0, 2.5e-5)),
+                    ("particle2Positions", (8e-4, 4.5e-4, 2.5e-5))):
+        path = os.path.join(directory, "constant", name)
+        with open(path) as fh:
+            head = fh.read().split("1\n(")[0]
+        with open(path, "w") as fh:
+            fh.write(head + "1\n(\n(%r %r %r)\n)\n" % x)
+    control = os.path.join(directory, "system", "controlDict")
+    set_entry(control, "deltaT", repr(dt))
+    set_entry(control, "endTime", repr(end))
+    set_entry(control, "writeInterval", str(round(end / dt)))
+    return directory
+
+
+def run_case(directory):
+    subprocess.run(["./Allclean"], cwd=directory, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=directory, capture_output=True, text=True)
+    log = open(os.path.join(directory, "log.icoUncoupledKinematicParcelFoam")).read()
+    assert proc.returncode == 0, log[-3000:]
+    return log
+
+
+def collisions_dat(directory):
+    """The last row of collisions.dat as a dict by column name."""
+    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere", "0")
+    lines = open(os.path.join(base, "collisions.dat")).read().splitlines()
+    names = [l for l in lines if l.startswith("#")][-1][1:].split()
+    return dict(zip(names, map(float, lines[-1].split())))
+
+
+# Bounce (0.3 m/s, far above the critical speed, with slip) and capture
+# (1 cm/s, below 4.0 cm/s) of particle 1, touching 25 radii of normal
+# travel after its injection (beyond its first step, in which v1912's
+# injection moves a parcel twice: once injecting it, once with the cloud)
+SCENES = {"bounce": ((0.1, -0.3), 0.3, 2e-3), "capture": ((0.01, -0.01), 0.01, 3e-2)}
+
+
+@pytest.mark.parametrize("scene", sorted(SCENES))
+def test_cloud_wall_hit_is_independent_of_the_step(tmp_path, scene):
+    """From 0.1 to 10 radii per step (normal displacement), the cloud
+    meets the wall at the true contact time with the same law: the same
+    velocity, spin, position and capture at the end, to 1e-9, and the
+    velocity and spin the calculator gives.
+
+    A parcel that manualInjection puts in at SOI 0 has travelled one step
+    more than the run's time by the end (v1912's injection moves it over
+    its first step twice; measured in free flight, no collision model
+    involved): its position is compared at its own time, x - U deltaT at
+    the run's end."""
+    U, un, end = SCENES[scene]
+    t_contact = 25 * R1 / un
+    y0 = R1 + un * t_contact
+    ends = []
+    for k in (0.1, 1, 4, 10):
+        dt = k * R1 / un
+        case = wall_case(str(tmp_path / ("k%g" % k)), U, y0, dt, end)
+        run_case(case)
+        Us, omegas, xs = spheres_of(fl.read_cloud(case, "%g" % end))
+        dat = collisions_dat(case)
+        ends.append((Us[0], omegas[0], xs[0] - Us[0] * dt, dat["wallCollisions"],
+                     dat["wallCaptures"]))
+    speed = math.hypot(*U)
+    for Uk, wk, xk, nk, ck in ends[1:]:
+        np.testing.assert_allclose(Uk, ends[0][0], rtol=0, atol=1e-9 * speed)
+        np.testing.assert_allclose(wk, ends[0][1], rtol=0, atol=1e-9 * speed / R1)
+        np.testing.assert_allclose(xk, ends[0][2], rtol=0, atol=1e-9 * 1e-3)
+        assert (nk, ck) == ends[0][3:]
+    assert ends[0][3] == 1 and ends[0][4] == (scene == "capture")
+    law = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, (U[0], U[1], 0))])[0]
+    np.testing.assert_allclose(ends[0][0], law["U"], rtol=0, atol=1e-12 * speed)
+    np.testing.assert_allclose(ends[0][1], law["omega"], rtol=0, atol=1e-12 * speed / R1)
+    # Where the law left it: from the contact point along its new path
+    x_contact = np.array([2e-4 + U[0] * t_contact, R1, 2.5e-5])
+    np.testing.assert_allclose(ends[0][2], x_contact + law["U"] * (end - t_contact),
+                               rtol=0, atol=1e-12)
+
+
+def test_cloud_refuses_a_patch_interaction_of_its_own_law(tmp_path):
+    case = wall_case(str(tmp_path / "std"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
+                     interaction="standardWallInteraction")
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    assert "FOAM FATAL IO ERROR" in log
+    assert "patchInteractionModel = standardWallInteraction" in log
+    assert "use patchInteractionModel cohesiveHardSphere" in log
+
+
+def test_cloud_refuses_an_override_of_no_wall_patch(tmp_path):
+    case = wall_case(str(tmp_path / "typo"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
+                     walls=walls_with(patches={"wals": {"e": 0.5}}))
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    assert "Bad entry 'wals'" in log and "the wall patches are" in log
