@@ -142,7 +142,7 @@ def run_text(text, log=False):
     results = [json.loads(line) for line in proc.stdout.splitlines()
                if line.startswith("{")]
     for r in results:
-        for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega"):
+        for key in ("U1", "U2", "omega1", "omega2", "x", "U", "omega", "nWall"):
             if key in r:
                 r[key] = np.array(r[key])
     if log:

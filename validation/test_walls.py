@@ -20,8 +20,11 @@ import pytest
 
 import cohesive_collide as cc
 import foam_lagrangian as fl
+import hard_disk_gas as hdg
 import reference_law as ref
-from test_cloud import TUTORIAL, set_entry, spheres_of
+from test_cloud import D, TUTORIAL, set_entry, spheres_of
+from test_decomposition import assert_books
+from test_parallel import assert_same_state, final_state
 
 WALLS = cc.WALL_COEFFS
 MATERIAL = cc.PARTICLE_MATERIAL
@@ -209,7 +212,6 @@ def test_unknown_keyword_of_a_patch_override_is_refused():
 
 @pytest.mark.parametrize("key,value,text", [
     ("deposition", "on", "deposition = on is not implemented"),
-    ("roughness", 3, "roughness = 3 is not implemented"),
     ("deposition", "maybe", "is not one of on/off"),
 ])
 def test_what_is_not_there_yet_is_refused(key, value, text):
@@ -345,3 +347,127 @@ def test_cloud_refuses_an_override_of_no_wall_patch(tmp_path):
     subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
     log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
     assert "Bad entry 'wals'" in log and "the wall patches are" in log
+
+
+# ------------------------------------------------------------- rough walls
+
+def rough_walls(sigma, seed=1):
+    """An elastic, frictionless, cohesionless rough wall: what the rebound
+    direction does is the virtual wall's tilt alone."""
+    return walls_with(cohesion="none", e=1.0, f=0.0, roughness=sigma, seed=str(seed))
+
+
+def rough_run(alpha, sigma, n=4000, seed=1):
+    """n particles meeting a wall below at the impact angle alpha [deg]
+    (moving along +x): the tilts (gamma1 in the plane of impact, gamma2
+    across it) of the first virtual wall [rad] and the results."""
+    a = math.radians(alpha)
+    hits = [cc.wall_hit(10e-6, DOWN, (0.1 * math.cos(a), -0.1 * math.sin(a), 0))] * n
+    results = cc.run_walls(pair_coeffs(rough_walls(sigma, seed)), hits)
+    nw = np.array([r["nWall"] for r in results])
+    normal = nw @ np.array(DOWN)
+    return (np.arctan(nw[:, 0] / normal), np.arctan(nw[:, 2] / normal), results)
+
+
+def test_rough_wall_tilts_and_rebound_for_a_small_deviation():
+    """Steep impact (30 deg, 2 deg roughness): no shadow; both tilts are
+    normal with the given deviation (mean within 4 standard errors, the
+    deviation within 4 of its own), and the elastic rebound angle spreads
+    by twice it (5%, the small-angle closed form alpha + 2 gamma1)."""
+    sigma = math.radians(2)
+    n = 4000
+    g1, g2, results = rough_run(30, 2, n)
+    for g in (g1, g2):
+        assert abs(g.mean()) < 4 * sigma / math.sqrt(n)
+        assert abs(g.std() - sigma) < 4 * sigma / math.sqrt(2 * n)
+    U = np.array([r["U"] for r in results])
+    rebound = np.arcsin(U[:, 1] / np.linalg.norm(U, axis=1))
+    assert abs(rebound.mean() - math.radians(30)) < 4 * 2 * sigma / math.sqrt(n) + sigma**2
+    assert rebound.std() == pytest.approx(2 * sigma, rel=0.05)
+    np.testing.assert_allclose(np.linalg.norm(U, axis=1), 0.1, rtol=1e-12)
+
+
+def test_rough_wall_shadow_effect_truncates_the_tilts():
+    """Grazing impact (2 deg, 5 deg roughness): the virtual walls the
+    particle cannot see (gamma1 below -2 deg) are redrawn, so gamma1 is the
+    normal distribution truncated there: its mean sigma phi(a)/Phi(a) and
+    deviation sigma sqrt(1 - a phi/Phi - (phi/Phi)^2), a = alpha/sigma."""
+    alpha, sigma, n = math.radians(2), math.radians(5), 4000
+    g1, g2, results = rough_run(2, 5, n)
+    a = alpha / sigma
+    phi = math.exp(-a * a / 2) / math.sqrt(2 * math.pi)
+    Phi = 0.5 * (1 + math.erf(a / math.sqrt(2)))
+    mean = sigma * phi / Phi
+    std = sigma * math.sqrt(1 - a * phi / Phi - (phi / Phi) ** 2)
+    assert g1.min() > -alpha
+    assert abs(g1.mean() - mean) < 4 * std / math.sqrt(n)
+    assert abs(g1.std() - std) < 4 * std / math.sqrt(2 * n)
+    # The lateral tilt does not change what the particle sees
+    assert abs(g2.std() - sigma) < 4 * sigma / math.sqrt(2 * n)
+    # Every particle leaves the real wall (another virtual wall at once
+    # when the first leaves it approaching)
+    U = np.array([r["U"] for r in results])
+    assert (U[:, 1] > 0).all()
+
+
+def test_rough_wall_is_reproducible_from_its_seed():
+    one = rough_run(10, 3, 50, seed=5)[0]
+    np.testing.assert_array_equal(one, rough_run(10, 3, 50, seed=5)[0])
+    assert not np.array_equal(one, rough_run(10, 3, 50, seed=6)[0])
+
+
+def test_rough_wall_needs_a_seed():
+    walls = rough_walls(3)
+    del walls["seed"]
+    assert "needs the keyword 'seed'" in error_of(pair_coeffs(walls))
+
+
+def rough_wall_gas(directory, steps, dt):
+    """Six spheres of 10 um on both sides of x = L/2 (where simple (2 1 1)
+    cuts the box), moving at 3 to 6 cm/s towards the walls at y = 0 and
+    y = L (cyclic in x) at assorted angles, apart: rough (5 deg), adhesive,
+    frictional walls; about the critical speed, so that some bounce and
+    some are captured. They never meet: two held by a wall would make an
+    agglomerate whose centre of mass is less than its radius from it."""
+    spheres = [(-150e-6, 30e-6, 0.03, -0.04), (-60e-6, 20e-6, 0.02, -0.05),
+               (80e-6, 25e-6, 0.01, -0.06), (160e-6, 40e-6, 0.03, -0.03),
+               (-100e-6, -30e-6, 0.02, 0.05), (120e-6, -25e-6, -0.01, 0.04)]
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs["walls"] = walls_with(roughness=5, seed="3")
+    gas = hdg.make_case(str(directory), n=len(spheres), phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls=True, cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    L, z = gas["L"], gas["positions"][0, 2]
+    s = np.asarray(spheres, float)
+    x = np.column_stack([s[:, 0] + 0.5 * L, s[:, 1] % L, np.full(len(s), z)])
+    U = np.column_stack([s[:, 2], s[:, 3], np.zeros(len(s))])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    return gas
+
+
+def test_cloud_rough_walls_decomposed_as_serial(tmp_path):
+    """The rough walls draw the same tilts decomposed as in serial (the
+    master draws them in the serial event order): the final spheres equal
+    to 1e-9 (test_parallel's assert_same_state), the wall collisions and
+    captures counted alike, none through a wall; and the walls are rough
+    (the same case smooth ends elsewhere)."""
+    steps, dt = 6, 0.5e-3
+    serial = rough_wall_gas(tmp_path / "serial", steps, dt)
+    hdg.run_case(serial["directory"])
+    decomposed = rough_wall_gas(tmp_path / "decomposed", steps, dt)
+    hdg.run_case(decomposed["directory"], ranks=2, n=(2, 1, 1))
+    ends = []
+    for gas in (serial, decomposed):
+        assert_books(gas, steps=steps)
+        ends.append(collisions_dat(gas["directory"]))
+    assert ends[0]["wallCollisions"] >= 6 and ends[0]["wallCaptures"] >= 1
+    assert ends[0] == ends[1]
+    a = final_state(serial)
+    assert_same_state(a, final_state(decomposed), serial["L"])
+    smooth = rough_wall_gas(tmp_path / "smooth", steps, dt)
+    set_entry(os.path.join(smooth["directory"], "constant", "kinematicCloudProperties"),
+              "roughness", "0")
+    hdg.run_case(smooth["directory"])
+    assert np.abs(final_state(smooth)[:, 3:5] - a[:, 3:5]).max() > 1e-4

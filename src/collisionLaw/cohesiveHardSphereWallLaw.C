@@ -9,6 +9,7 @@ License
 #include "cohesiveHardSphereWallLaw.H"
 #include "coeffReaders.H"
 #include "Pair.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -61,7 +62,8 @@ Foam::cohesiveHardSphereWallLaw::cohesiveHardSphereWallLaw
 (
     const dictionary& wallCoeffs,
     const dictionary& pairCoeffs,
-    const dictionary& material
+    const dictionary& material,
+    const vector& planeNormal
 )
 :
     e_(0),
@@ -75,6 +77,8 @@ Foam::cohesiveHardSphereWallLaw::cohesiveHardSphereWallLaw
             cohesiveHardSphereLaw::tangentialCriterionNames
         )
     ),
+    roughness_(0),
+    planeNormal_(planeNormal),
     cohesion_()
 {
     using namespace coeffReaders;
@@ -94,16 +98,9 @@ Foam::cohesiveHardSphereWallLaw::cohesiveHardSphereWallLaw
             << exit(FatalIOError);
     }
 
-    const scalar roughness = getScalar(wallCoeffs, "roughness", closed(0, 90));
-    if (roughness > 0)
-    {
-        FatalIOErrorInFunction(wallCoeffs)
-            << "Bad value of keyword 'roughness' in dictionary "
-            << wallCoeffs.name() << ": roughness = " << roughness
-            << " is not implemented yet (the virtual rough wall); only"
-            << " smooth walls, roughness 0" << nl
-            << exit(FatalIOError);
-    }
+    roughness_ =
+        getScalar(wallCoeffs, "roughness", closed(0, 90))
+       *constant::mathematical::pi/180;
 
     checkParticleMaterial(pairCoeffs, material);
 
@@ -119,6 +116,7 @@ Foam::wordList Foam::cohesiveHardSphereWallLaw::keywords(const bool withPatches)
     if (withPatches)
     {
         keys.append("patches");
+        keys.append("seed");
     }
     for (const word& law : cohesionModel::lawNames())
     {
@@ -221,7 +219,7 @@ void Foam::cohesiveHardSphereWallLaw::apply
 
 
 Foam::cohesiveHardSphereWallLaw::outcome
-Foam::cohesiveHardSphereWallLaw::collide
+Foam::cohesiveHardSphereWallLaw::exchanges
 (
     const sphere& p,
     const vector& n
@@ -236,6 +234,7 @@ Foam::cohesiveHardSphereWallLaw::collide
     result.tc = 0;
     result.repeats = 0;
     result.p = p;
+    result.nWall = n;
 
     for (label exchangei = 0; ; ++exchangei)
     {
@@ -258,14 +257,7 @@ Foam::cohesiveHardSphereWallLaw::collide
          || exchangei == cohesiveHardSphereLaw::maxRepeats
         )
         {
-            // Held by the wall but not fixed to it: it keeps moving along
-            // the wall, no longer into it
             result.captured = true;
-            const scalar un = result.p.U & n;
-            if (un > 0)
-            {
-                result.p.U -= un*n;
-            }
             return result;
         }
 
@@ -277,6 +269,115 @@ Foam::cohesiveHardSphereWallLaw::collide
         }
         ++result.repeats;
     }
+}
+
+
+Foam::vector Foam::cohesiveHardSphereWallLaw::virtualNormal
+(
+    const sphere& p,
+    const vector& n,
+    normalDeviates& deviates
+) const
+{
+    // The plane of impact: n and the particle's slip along the wall, or
+    // with none the mesh's plane (2-D) or any (3-D)
+    const vector Ut(p.U - (p.U & n)*n);
+    vector t;
+    if (mag(Ut) > 1e-12*mag(p.U))
+    {
+        t = Ut/mag(Ut);
+    }
+    else
+    {
+        t = planeNormal_ ^ n;
+        if (!(mag(t) > 0.5))
+        {
+            t = n ^ (mag(n.x()) < 0.9 ? vector(1, 0, 0) : vector(0, 1, 0));
+        }
+        t /= mag(t);
+    }
+    const vector b(n ^ t);
+    const bool twoD = magSqr(planeNormal_) > 0;
+    const scalar quarter = 0.5*constant::mathematical::pi;
+
+    for (label draw = 0; draw < 1000; ++draw)
+    {
+        const scalar gamma1 = roughness_*deviates.next();
+        const scalar gamma2 = twoD ? 0 : roughness_*deviates.next();
+        if (mag(gamma1) >= quarter || mag(gamma2) >= quarter)
+        {
+            continue;
+        }
+        vector nv(n + std::tan(gamma1)*t + std::tan(gamma2)*b);
+        nv /= mag(nv);
+
+        // The shadow effect: a virtual wall the particle cannot see
+        if ((p.U & nv) > 0)
+        {
+            return nv;
+        }
+    }
+    return n;
+}
+
+
+Foam::cohesiveHardSphereWallLaw::outcome
+Foam::cohesiveHardSphereWallLaw::collide
+(
+    const sphere& p,
+    const vector& n,
+    normalDeviates* deviates
+) const
+{
+    if (roughness_ > 0 && !deviates)
+    {
+        FatalErrorInFunction
+            << "A rough wall needs its deviates" << exit(FatalError);
+    }
+
+    outcome result
+    (
+        exchanges(p, roughness_ > 0 ? virtualNormal(p, n, *deviates) : n)
+    );
+
+    // A virtual wall may leave the particle approaching the real one: it
+    // meets another at once
+    for
+    (
+        label contact = 1;
+        roughness_ > 0 && !result.captured && (result.p.U & n) > 0;
+        ++contact
+    )
+    {
+        if (contact == maxVirtualContacts)
+        {
+            result.p.U -= 2*(result.p.U & n)*n;
+            break;
+        }
+        const outcome next
+        (
+            exchanges(result.p, virtualNormal(result.p, n, *deviates))
+        );
+        result.captured = next.captured;
+        result.Jna += next.Jna;
+        result.Jnc += next.Jnc;
+        result.Jt += next.Jt;
+        result.tc += next.tc;
+        result.repeats += next.repeats;
+        result.p = next.p;
+    }
+
+    // Held by the wall but not fixed to it: it keeps moving along the
+    // wall, no longer into it
+    if (result.captured)
+    {
+        const scalar un = result.p.U & n;
+        if (un > 0)
+        {
+            result.p.U -= un*n;
+        }
+    }
+    return result;
 }
 
 

@@ -30,8 +30,20 @@ Description
     A captured particle with deposition off is counted and stays in
     flight: it keeps the exchange's velocity less any approach to the
     wall, so that it moves along the wall. (Deposition on, the captured
-    particle fixed to the wall, and roughness > 0 are not implemented yet
-    and are refused.)
+    particle fixed to the wall, is not implemented yet and is refused.)
+
+    Rough walls (roughness > 0): Sommerfeld's virtual wall. At each
+    collision the wall's normal is tilted by gamma1 towards the particle's
+    slip along the wall (in the plane of impact) and, in 3-D, by gamma2
+    across it, n' = (n + tan(gamma1) t + tan(gamma2) n^t)/|...|, both from a
+    normal distribution of standard deviation roughness (redrawn beyond
+    90 degrees); the shadow effect redraws every tilt that turns the virtual
+    wall away from the particle (n'.U <= 0: gamma1 below minus the impact
+    angle). The exchange is the smooth wall's along n'; a particle it leaves
+    still approaching the real wall meets another virtual wall at once (up
+    to maxVirtualContacts, then its approach is mirrored). The deviates come
+    from a seeded counter-based stream (normalDeviates) in the event order,
+    so that serial and decomposed runs draw the same.
 
     The particle's own Young's modulus and Poisson ratio come from the
     cloud's constantProperties (youngsModulus, poissonsRatio); the wall's
@@ -61,6 +73,7 @@ SourceFiles
 #define cohesiveHardSphereWallLaw_H
 
 #include "cohesiveHardSphereLaw.H"
+#include "normalDeviates.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -100,7 +113,16 @@ public:
 
             //- The particle after the collision
             sphere p;
+
+            //- Normal of the (virtual) wall of the first exchange
+            vector nWall;
         };
+
+
+    // Static data
+
+        //- Cap on the virtual walls of one rough wall collision
+        static const label maxVirtualContacts = 10;
 
 
 private:
@@ -116,6 +138,12 @@ private:
         //- Eq. 21 in or out of the capture decision (the pair law's)
         cohesiveHardSphereLaw::tangentialCriterionType tangentialCriterion_;
 
+        //- Standard deviation of the virtual wall's tilt [rad]
+        scalar roughness_;
+
+        //- Normal of the plane of a 2-D mesh, zero in 3-D
+        vector planeNormal_;
+
         //- The particle-wall cohesion law
         autoPtr<cohesionModel> cohesion_;
 
@@ -130,6 +158,19 @@ private:
             const dictionary& material
         );
 
+        //- The exchanges of one contact with the plane of normal n,
+        //  repeats included, without the capture's clip
+        outcome exchanges(const sphere& p, const vector& n) const;
+
+        //- Sommerfeld's virtual wall for a particle meeting the wall of
+        //  normal n
+        vector virtualNormal
+        (
+            const sphere& p,
+            const vector& n,
+            normalDeviates& deviates
+        ) const;
+
 
 public:
 
@@ -137,19 +178,22 @@ public:
 
         //- Construct from the walls coefficients (the walls dictionary,
         //  or a patch's from coeffsFor), the cohesiveHardSphereCoeffs
-        //  dictionary and the particles' material (the cloud's
-        //  constantProperties)
+        //  dictionary, the particles' material (the cloud's
+        //  constantProperties) and the normal of a 2-D mesh's plane (zero
+        //  in 3-D)
         cohesiveHardSphereWallLaw
         (
             const dictionary& wallCoeffs,
             const dictionary& pairCoeffs,
-            const dictionary& material
+            const dictionary& material,
+            const vector& planeNormal = Zero
         );
 
 
     // Static Member Functions
 
-        //- The keywords of a wall's coefficients (with patches: of walls)
+        //- The keywords of a wall's coefficients (with patches: of walls,
+        //  which also holds the seed)
         static wordList keywords(const bool withPatches);
 
         //- The coefficients of a patch of this name and these groups: the
@@ -180,6 +224,12 @@ public:
             return *cohesion_;
         }
 
+        //- Standard deviation of the wall's tilt [rad]; 0: smooth
+        scalar roughness() const
+        {
+            return roughness_;
+        }
+
         //- Slip velocity of the contact point on the wall
         static vector Gct(const sphere& p, const vector& n);
 
@@ -190,8 +240,14 @@ public:
         static void apply(const exchange& ex, const vector& n, sphere& p);
 
         //- The whole collision of a particle touching the wall of outward
-        //  unit normal n and approaching it (n.U > 0)
-        outcome collide(const sphere& p, const vector& n) const;
+        //  unit normal n and approaching it (n.U > 0); a rough wall draws
+        //  its tilts from deviates
+        outcome collide
+        (
+            const sphere& p,
+            const vector& n,
+            normalDeviates* deviates = nullptr
+        ) const;
 
         //- Normal approach speed below which Eq. 20 captures a particle of
         //  mass m and radius r [m/s]

@@ -54,7 +54,9 @@ Description
     );
     \endverbatim
     Output keys: outcome (bounce | captured), regime, Jna, Jnc, Jt, tc,
-    repeats, U, omega.
+    repeats, U, omega, nWall (the normal of the first exchange: the
+    virtual wall's on a rough wall, whose tilts the walls' seed draws, one
+    stream over the hits in order).
 
 \*---------------------------------------------------------------------------*/
 
@@ -193,7 +195,8 @@ int main(int argc, char *argv[])
         " 'wallHits' of entries { d; rho; U; omega; n; } (n the wall's outward"
         " normal, n.U > 0; optionally patch, for its overrides), each hit is"
         " collided once by the wall law: outcome (bounce|captured), regime,"
-        " Jna, Jnc, Jt, tc, repeats, U, omega."
+        " Jna, Jnc, Jt, tc, repeats, U, omega, nWall (the first exchange's"
+        " normal: a rough wall's virtual one, drawn from the walls' seed)."
     );
     argList::addArgument("dictFile", "The dictionary file of coefficients and pairs");
     argList::noBanner();
@@ -296,6 +299,20 @@ int main(int argc, char *argv[])
             << exit(FatalIOError);
     }
 
+    // One stream for the rough walls of all hits, in their order
+    autoPtr<normalDeviates> deviates;
+    if (hits.size())
+    {
+        const dictionary& walls = coeffs.subDict("walls");
+        if (walls.found("seed", keyType::LITERAL))
+        {
+            deviates.reset
+            (
+                new normalDeviates(walls.get<label>("seed", keyType::LITERAL))
+            );
+        }
+    }
+
     forAll(hits, hiti)
     {
         dictionary hitDict(hits[hiti]);
@@ -313,9 +330,20 @@ int main(int argc, char *argv[])
             dict.subDict("constantProperties")
         );
 
+        if (wallLaw.roughness() > 0 && !deviates.valid())
+        {
+            FatalIOErrorInFunction(coeffs.subDict("walls"))
+                << "A rough wall (roughness > 0) needs the keyword 'seed' in "
+                << coeffs.subDict("walls").name() << nl
+                << exit(FatalIOError);
+        }
+
         vector n;
         const cohesiveHardSphereLaw::sphere p(readWallHit(hitDict, hiti, n));
-        const cohesiveHardSphereWallLaw::outcome result(wallLaw.collide(p, n));
+        const cohesiveHardSphereWallLaw::outcome result
+        (
+            wallLaw.collide(p, n, deviates.get())
+        );
 
         std::cout
             << "{\"outcome\": "
@@ -328,6 +356,7 @@ int main(int argc, char *argv[])
             << ", \"repeats\": " << result.repeats
             << ", \"U\": " << array(result.p.U)
             << ", \"omega\": " << array(result.p.omega)
+            << ", \"nWall\": " << array(result.nWall)
             << "}" << std::endl;
     }
 

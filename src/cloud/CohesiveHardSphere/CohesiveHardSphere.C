@@ -12,6 +12,7 @@ License
 #include "HashTable.H"
 #include "HashSet.H"
 #include "OStringStream.H"
+#include "mathematicalConstants.H"
 
 #include <chrono>
 
@@ -294,6 +295,19 @@ void Foam::CohesiveHardSphere<CloudType>::readWalls()
         }
     }
 
+    // The plane of a 2-D mesh, in which the walls tilt
+    vector planeNormal(Zero);
+    if (cloud.mesh().nSolutionD() == 2)
+    {
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (cloud.mesh().solutionD()[d] < 0)
+            {
+                planeNormal[d] = 1;
+            }
+        }
+    }
+
     // One law for the walls dictionary, one for each override in use
     HashTable<label, word> lawOf;
     auto lawFor = [&](const dictionary& coeffs)
@@ -308,7 +322,8 @@ void Foam::CohesiveHardSphere<CloudType>::readWalls()
                 (
                     coeffs,
                     this->coeffDict(),
-                    cloud.constProps().dict()
+                    cloud.constProps().dict(),
+                    planeNormal
                 )
             );
             lawOf.insert(coeffs.name(), lawi);
@@ -335,9 +350,26 @@ void Foam::CohesiveHardSphere<CloudType>::readWalls()
             const cohesiveHardSphereWallLaw& law = wallLaws_[lawi];
             Info<< "    cohesiveHardSphere: wall " << pp.name() << ": e "
                 << law.e() << ", f " << law.f() << ", cohesion "
-                << coeffs.get<word>("cohesion") << " (" << coeffs.name()
-                << ")" << endl;
+                << coeffs.get<word>("cohesion") << ", roughness "
+                << law.roughness()*180/constant::mathematical::pi
+                << " deg (" << coeffs.name() << ")" << endl;
         }
+    }
+
+    bool rough = false;
+    for (const cohesiveHardSphereWallLaw& law : wallLaws_)
+    {
+        rough = rough || law.roughness() > 0;
+    }
+    if (rough)
+    {
+        // The draws of the run this one continues
+        label draws = 0;
+        this->getModelProperty("roughnessDraws", draws);
+        deviates_.reset
+        (
+            new normalDeviates(walls->get<label>("seed", keyType::LITERAL), draws)
+        );
     }
 }
 
@@ -1186,6 +1218,13 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         this->setModelProperty("repeats", repeats_);
         this->setModelProperty("wallCollisions", wallCollisions_);
         this->setModelProperty("wallCaptures", wallCaptures_);
+        if (deviates_.valid())
+        {
+            // The master drew them
+            label draws = deviates_->count();
+            Pstream::scatter(draws);
+            this->setModelProperty("roughnessDraws", draws);
+        }
     }
 }
 
@@ -1223,7 +1262,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     cellStart_(),
     cellOrder_(),
     wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
-    step_(new stepCollisions(law_, *wallSource_, wallLaws_)),
+    step_(),
     outcomes_(Pstream::nProcs()),
     mergedKeys_(),
     injectedKeys_(),
@@ -1254,6 +1293,10 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 
     readWalls();
     collectMeshWalls();
+    step_.reset
+    (
+        new stepCollisions(law_, *wallSource_, wallLaws_, deviates_.get())
+    );
 
     if (Pstream::parRun())
     {

@@ -212,6 +212,9 @@ private:
         //- Given spheres whose paths the tracking reflected at a wall
         boolList handedOff_;
 
+        //- The rough walls' deviates (null without rough walls)
+        autoPtr<normalDeviates> deviates_;
+
         //- Moves collided parcels and new agglomerates
         ParcelMover<CloudType> mover_;
 

@@ -14,12 +14,14 @@ Foam::stepCollisions::stepCollisions
 (
     const cohesiveHardSphereLaw& law,
     const wallSource& source,
-    const PtrList<cohesiveHardSphereWallLaw>& wallLaws
+    const PtrList<cohesiveHardSphereWallLaw>& wallLaws,
+    normalDeviates* deviates
 )
 :
     law_(law),
     source_(source),
     wallLaws_(wallLaws),
+    deviates_(deviates),
     deltaT_(0),
     nStart_(0)
 {}
@@ -402,7 +404,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
     {
         const cohesiveHardSphereWallLaw::outcome result
         (
-            wallLaws_[wf.law].collide(s, n)
+            wallLaws_[wf.law].collide(s, n, deviates_)
         );
         s.U = result.p.U;
         s.omega = result.p.omega;

@@ -186,6 +186,10 @@ private:
         //- The wall laws the wall faces refer to
         const PtrList<cohesiveHardSphereWallLaw>& wallLaws_;
 
+        //- The rough walls' deviates, drawn in the event order (null
+        //  without rough walls)
+        normalDeviates* deviates_;
+
         //- Step length [s]
         scalar deltaT_;
 
@@ -302,7 +306,8 @@ public:
         (
             const cohesiveHardSphereLaw& law,
             const wallSource& source,
-            const PtrList<cohesiveHardSphereWallLaw>& wallLaws
+            const PtrList<cohesiveHardSphereWallLaw>& wallLaws,
+            normalDeviates* deviates
         );
 
 

@@ -1,0 +1,41 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "normalDeviates.H"
+#include "mathematicalConstants.H"
+
+#include <cmath>
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::normalDeviates::uniform()
+{
+    // splitmix64 (Steele, Lea & Flood 2014) of the seed's stream at count_
+    std::uint64_t z =
+        seed_*0x9E3779B97F4A7C15ull + std::uint64_t(count_ + 1)*0xBF58476D1CE4E5B9ull;
+    ++count_;
+    z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27))*0x94D049BB133111EBull;
+    z ^= z >> 31;
+
+    // 53 bits, shifted off zero
+    return (scalar(z >> 11) + 0.5)/9007199254740992.0;
+}
+
+
+Foam::scalar Foam::normalDeviates::next()
+{
+    const scalar u1 = uniform();
+    const scalar u2 = uniform();
+    return
+        std::sqrt(-2*std::log(u1))
+       *std::cos(constant::mathematical::twoPi*u2);
+}
+
+
+// ************************************************************************* //
