@@ -211,10 +211,9 @@ def test_unknown_keyword_of_a_patch_override_is_refused():
 
 
 @pytest.mark.parametrize("key,value,text", [
-    ("deposition", "on", "deposition = on is not implemented"),
     ("deposition", "maybe", "is not one of on/off"),
 ])
-def test_what_is_not_there_yet_is_refused(key, value, text):
+def test_bad_words_are_refused(key, value, text):
     assert text in error_of(pair_coeffs(walls_with(**{key: value})))
 
 
@@ -275,8 +274,10 @@ def run_case(directory):
 
 
 def collisions_dat(directory):
-    """The last row of collisions.dat as a dict by column name."""
-    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere", "0")
+    """The last row of collisions.dat (of the latest start time) as a dict
+    by column name."""
+    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere")
+    base = os.path.join(base, max(os.listdir(base), key=float))
     lines = open(os.path.join(base, "collisions.dat")).read().splitlines()
     names = [l for l in lines if l.startswith("#")][-1][1:].split()
     return dict(zip(names, map(float, lines[-1].split())))
@@ -471,3 +472,109 @@ def test_cloud_rough_walls_decomposed_as_serial(tmp_path):
               "roughness", "0")
     hdg.run_case(smooth["directory"])
     assert np.abs(final_state(smooth)[:, 3:5] - a[:, 3:5]).max() > 1e-4
+
+
+# ---------------------------------------------------------------- deposits
+
+JNC = 3e-14     # the pair's constant cohesive impulse, on deposits too
+T_A, T_B, T_C = 2.6e-3, 3.55e-3, 5.3e-3
+
+
+def deposit_gas(directory, steps, dt, x0=None):
+    """Three spheres of 10 um over the bottom wall of a box with walls at
+    y = 0 and L, adhesive with deposition on (the pair law: constantImpulse
+    Jnc = 3e-14 N s, e 0.9): A falls at 1 cm/s and deposits at t = 2.6 ms;
+    B falls onto A's deposit head-on at 7 cm/s and bounces at 3.55 ms; C
+    meets it at 45 degrees at 1 cm/s at 5.3 ms and deposits onto it (all
+    within steps of 0.5 ms, none at their ends). x0:
+    where A touches (default the box's middle, the processor boundary of
+    simple (2 1 1))."""
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs.update(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": JNC})
+    coeffs["walls"] = walls_with(deposition="on")
+    gas = hdg.make_case(str(directory), n=3, phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls=True, cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    L, z = gas["L"], gas["positions"][0, 2]
+    x0 = 0.5 * L + 1e-6 if x0 is None else x0
+    r = D / 2
+    s45 = math.sqrt(0.5)
+    contact_c = np.array([x0 + D * s45, r + D * s45])
+    c0 = contact_c + 0.01 * T_C * s45
+    x = np.array([[x0, r + 0.01 * T_A, z], [x0, 3 * r + 0.07 * T_B, z],
+                  [c0[0], c0[1], z]])
+    U = np.array([[0, -0.01, 0], [0, -0.07, 0], [-0.01 * s45, -0.01 * s45, 0]])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    gas["expected_deposits"] = np.array([[T_A, x0, r, z], [T_C, contact_c[0], contact_c[1], z]])
+    return gas
+
+
+def read_deposits(directory):
+    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere")
+    rows = []
+    for start in sorted(os.listdir(base), key=float):
+        path = os.path.join(base, start, "deposits.dat")
+        for line in open(path):
+            if not line.startswith("#"):
+                t, patch, x, y, z, d = line.split()
+                rows.append((float(t), patch, float(x), float(y), float(z), float(d)))
+    return rows
+
+
+def assert_deposit_run(gas, end):
+    """Two deposits where and when they touched, on the bottom wall (C on
+    A), B bounced off A at e 0.9 less Jnc/m, and the books: in flight plus
+    deposited = initial."""
+    rows = read_deposits(gas["directory"])
+    assert [row[1] for row in rows] == ["bottom", "bottom"]
+    got = np.array([[row[0], row[2], row[3], row[4]] for row in rows])
+    np.testing.assert_allclose(got[:, 0], gas["expected_deposits"][:, 0], rtol=1e-9)
+    np.testing.assert_allclose(got[:, 1:], gas["expected_deposits"][:, 1:], rtol=0,
+                               atol=1e-9 * gas["L"])
+    np.testing.assert_allclose([row[5] for row in rows], D, rtol=1e-14)
+    cloud = fl.read_cloud(gas["directory"], fl.cloud_times(gas["directory"])[-1])
+    assert len(cloud["d"]) == 1
+    m = gas["mass"]
+    uB = 0.9 * 0.07 - JNC / m
+    np.testing.assert_allclose(cloud["U"][0], [0, uB, 0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(cloud["positions"][0, 1], 3 * D / 2 + uB * (end - T_B),
+                               rtol=0, atol=1e-9 * gas["L"])
+    dat = collisions_dat(gas["directory"])
+    assert dat["bottomDepositions"] == 2 and dat["topDepositions"] == 0
+    assert dat["parcels"] == 1 and dat["wallCaptures"] == 1
+    in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
+    assert abs(in_flight + dat["bottomDepositedMass"] - 3 * m) <= 1e-12 * 3 * m
+
+
+def test_cloud_deposits_grow_and_never_move(tmp_path):
+    """A deposits on the wall where it touched; B bounces off the deposit
+    as off an immovable sphere; C deposits onto it; the list and the
+    counters per patch; serial, and decomposed in two with A's deposit on
+    the processor boundary, alike."""
+    steps, dt = 14, 0.5e-3
+    serial = deposit_gas(tmp_path / "serial", steps, dt)
+    hdg.run_case(serial["directory"])
+    assert_deposit_run(serial, steps * dt)
+    decomposed = deposit_gas(tmp_path / "decomposed", steps, dt)
+    hdg.run_case(decomposed["directory"], ranks=2, n=(2, 1, 1))
+    assert_deposit_run(decomposed, steps * dt)
+    a, b = read_deposits(serial["directory"]), read_deposits(decomposed["directory"])
+    assert [row[1] for row in a] == [row[1] for row in b]
+    np.testing.assert_allclose([row[2:] for row in b], [row[2:] for row in a], rtol=1e-12)
+
+
+def test_cloud_deposits_survive_a_restart(tmp_path):
+    """Stopped at 4 ms (A deposited, C not yet) and restarted: C still
+    deposits onto A's deposit, and the run ends as an unbroken one."""
+    steps, dt = 14, 0.5e-3
+    gas = deposit_gas(tmp_path / "restart", steps, dt)
+    control = os.path.join(gas["directory"], "system", "controlDict")
+    set_entry(control, "endTime", repr(8 * dt))
+    hdg.run_case(gas["directory"])
+    set_entry(control, "endTime", repr(steps * dt))
+    set_entry(control, "startFrom", "latestTime")
+    subprocess.run(["icoUncoupledKinematicParcelFoam", "-case", gas["directory"]],
+                   check=True, capture_output=True)
+    assert_deposit_run(gas, steps * dt)

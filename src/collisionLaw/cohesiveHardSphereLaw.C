@@ -327,6 +327,85 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
 }
 
 
+Foam::cohesiveHardSphereLaw::immovableOutcome
+Foam::cohesiveHardSphereLaw::collideImmovable
+(
+    const sphere& p,
+    const vector& n,
+    const scalar rEff,
+    const scalar e,
+    const scalar f,
+    const cohesionModel& cohesion,
+    const tangentialCriterionType tangentialCriterion
+)
+{
+    immovableOutcome result;
+    result.captured = false;
+    result.sliding = false;
+    result.Jna = 0;
+    result.Jnc = 0;
+    result.Jt = 0;
+    result.tc = 0;
+    result.repeats = 0;
+    result.p = p;
+
+    for (label exchangei = 0; ; ++exchangei)
+    {
+        // The body: infinite mass, at rest, without spin
+        sphere& s = result.p;
+        const vector Gct0(s.U - (s.U & n)*n + s.r*(s.omega ^ n));
+        const exchange ex(impulse(s.m, rEff, n, s.U, Gct0, e, f, cohesion));
+
+        if (exchangei == 0)
+        {
+            result.sliding = ex.sliding;
+        }
+        result.Jna += ex.Jna;
+        result.Jnc += ex.Jnc;
+        result.Jt += ex.Jt;
+        result.tc += ex.tc;
+
+        const vector J((ex.Jna + ex.Jnc)*n + ex.Jt*ex.t);
+        s.U += J/s.m;
+        s.omega += s.r*(n ^ J)/s.I();
+
+        if (captures(ex, tangentialCriterion) || exchangei == maxRepeats)
+        {
+            result.captured = true;
+            return result;
+        }
+
+        // Eq. 20 held: the sphere leaves still approaching and collides
+        // again at once, as a pair does
+        if (!ex.normalCaptured)
+        {
+            return result;
+        }
+        ++result.repeats;
+    }
+}
+
+
+Foam::cohesiveHardSphereLaw::immovableOutcome
+Foam::cohesiveHardSphereLaw::collideFixed
+(
+    const sphere& p1,
+    const sphere& p2
+) const
+{
+    return collideImmovable
+    (
+        p1,
+        normal(p1, p2),
+        rEff(p1, p2),
+        e_,
+        f_,
+        *cohesion_,
+        tangentialCriterion_
+    );
+}
+
+
 Foam::scalar Foam::cohesiveHardSphereLaw::criticalSpeed
 (
     const scalar mEff,

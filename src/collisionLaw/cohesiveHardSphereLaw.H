@@ -163,6 +163,29 @@ public:
             sphere agglomerate;
         };
 
+        //- The result of a collision with an immovable body (a wall, a
+        //  deposit: infinite mass, at rest), repeats included
+        struct immovableOutcome
+        {
+            //- The body captured the sphere (Eqs. 20, 21)
+            bool captured;
+
+            //- Regime of the first exchange
+            bool sliding;
+
+            //- Impulses and contact times summed over all exchanges
+            scalar Jna;
+            scalar Jnc;
+            scalar Jt;
+            scalar tc;
+
+            //- Immediate re-collisions (paper reading of Eq. 21)
+            label repeats;
+
+            //- The sphere after the collision
+            sphere p;
+        };
+
 
     // Static data
 
@@ -306,6 +329,28 @@ public:
 
             //- The whole collision of an approaching pair in contact
             outcome collide(const sphere& p1, const sphere& p2) const;
+
+            //- The exchanges of sphere p with an immovable body it meets
+            //  along n (m* = m; rEff: r of a wall, r* of a deposit) until
+            //  it bounces or the body captures it
+            static immovableOutcome collideImmovable
+            (
+                const sphere& p,
+                const vector& n,
+                const scalar rEff,
+                const scalar e,
+                const scalar f,
+                const cohesionModel& cohesion,
+                const tangentialCriterionType tangentialCriterion
+            );
+
+            //- The collision of sphere p1 with the immovable sphere p2 (a
+            //  deposit), by this law's coefficients
+            immovableOutcome collideFixed
+            (
+                const sphere& p1,
+                const sphere& p2
+            ) const;
 
             //- Normal approach speed below which Eq. 20 captures a pair of
             //  effective mass mEff and radius rEff [m/s] (0 without

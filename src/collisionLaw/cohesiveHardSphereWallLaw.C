@@ -68,6 +68,7 @@ Foam::cohesiveHardSphereWallLaw::cohesiveHardSphereWallLaw
 :
     e_(0),
     f_(0),
+    deposition_(false),
     tangentialCriterion_
     (
         coeffReaders::getChoice
@@ -88,15 +89,7 @@ Foam::cohesiveHardSphereWallLaw::cohesiveHardSphereWallLaw
     e_ = getScalar(wallCoeffs, "e", closed(0, 1));
     f_ = getScalar(wallCoeffs, "f", atLeast(0));
 
-    if (getSwitch(wallCoeffs, "deposition"))
-    {
-        FatalIOErrorInFunction(wallCoeffs)
-            << "Bad value of keyword 'deposition' in dictionary "
-            << wallCoeffs.name() << ": deposition = on is not implemented"
-            << " yet (a captured particle fixed to the wall); deposition off"
-            << " counts it and keeps it in flight" << nl
-            << exit(FatalIOError);
-    }
+    deposition_ = getSwitch(wallCoeffs, "deposition");
 
     roughness_ =
         getScalar(wallCoeffs, "roughness", closed(0, 90))
@@ -172,52 +165,6 @@ Foam::dictionary Foam::cohesiveHardSphereWallLaw::coeffsFor
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vector Foam::cohesiveHardSphereWallLaw::Gct
-(
-    const sphere& p,
-    const vector& n
-)
-{
-    return p.U - (p.U & n)*n + p.r*(p.omega ^ n);
-}
-
-
-Foam::cohesiveHardSphereWallLaw::exchange
-Foam::cohesiveHardSphereWallLaw::impulse
-(
-    const sphere& p,
-    const vector& n
-) const
-{
-    // The wall: infinite mass and radius, at rest
-    return cohesiveHardSphereLaw::impulse
-    (
-        p.m,
-        p.r,
-        n,
-        p.U,
-        Gct(p, n),
-        e_,
-        f_,
-        *cohesion_
-    );
-}
-
-
-void Foam::cohesiveHardSphereWallLaw::apply
-(
-    const exchange& ex,
-    const vector& n,
-    sphere& p
-)
-{
-    const vector J((ex.Jna + ex.Jnc)*n + ex.Jt*ex.t);
-
-    p.U += J/p.m;
-    p.omega += p.r*(n ^ J)/p.I();
-}
-
-
 Foam::cohesiveHardSphereWallLaw::outcome
 Foam::cohesiveHardSphereWallLaw::exchanges
 (
@@ -226,49 +173,19 @@ Foam::cohesiveHardSphereWallLaw::exchanges
 ) const
 {
     outcome result;
-    result.captured = false;
-    result.sliding = false;
-    result.Jna = 0;
-    result.Jnc = 0;
-    result.Jt = 0;
-    result.tc = 0;
-    result.repeats = 0;
-    result.p = p;
-    result.nWall = n;
-
-    for (label exchangei = 0; ; ++exchangei)
-    {
-        const exchange ex(impulse(result.p, n));
-
-        if (exchangei == 0)
-        {
-            result.sliding = ex.sliding;
-        }
-        result.Jna += ex.Jna;
-        result.Jnc += ex.Jnc;
-        result.Jt += ex.Jt;
-        result.tc += ex.tc;
-
-        apply(ex, n, result.p);
-
-        if
+    static_cast<cohesiveHardSphereLaw::immovableOutcome&>(result) =
+        cohesiveHardSphereLaw::collideImmovable
         (
-            cohesiveHardSphereLaw::captures(ex, tangentialCriterion_)
-         || exchangei == cohesiveHardSphereLaw::maxRepeats
-        )
-        {
-            result.captured = true;
-            return result;
-        }
-
-        // Eq. 20 held: the particle leaves still approaching and collides
-        // again at once, as a pair does
-        if (!ex.normalCaptured)
-        {
-            return result;
-        }
-        ++result.repeats;
-    }
+            p,
+            n,
+            p.r,
+            e_,
+            f_,
+            *cohesion_,
+            tangentialCriterion_
+        );
+    result.nWall = n;
+    return result;
 }
 
 
@@ -368,8 +285,8 @@ Foam::cohesiveHardSphereWallLaw::collide
     }
 
     // Held by the wall but not fixed to it: it keeps moving along the
-    // wall, no longer into it
-    if (result.captured)
+    // wall, no longer into it (a deposit stops where it touched)
+    if (result.captured && !deposition_)
     {
         const scalar un = result.p.U & n;
         if (un > 0)

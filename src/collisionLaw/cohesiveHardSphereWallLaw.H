@@ -29,8 +29,8 @@ Description
 
     A captured particle with deposition off is counted and stays in
     flight: it keeps the exchange's velocity less any approach to the
-    wall, so that it moves along the wall. (Deposition on, the captured
-    particle fixed to the wall, is not implemented yet and is refused.)
+    wall, so that it moves along the wall. With deposition on the scheduler
+    fixes it where it touched (stepCollisions: a deposit).
 
     Rough walls (roughness > 0): Sommerfeld's virtual wall. At each
     collision the wall's normal is tilted by gamma1 towards the particle's
@@ -58,7 +58,7 @@ Description
         f            0.15;           // particle-wall friction [-], >= 0
         cohesion     hamakerContact; // none | hamakerContact | hertzDMT | constantImpulse
         hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }  // A particle-wall; E, nu of the wall
-        deposition   off;            // off: a captured particle stays in flight
+        deposition   on;             // on: fixed where it touched | off
         roughness    0;              // [deg]; 0: smooth
         patches { lowerWall { e 0.5; } }   // overrides by patch or group name
     }
@@ -91,29 +91,12 @@ public:
     // Public data types
 
         typedef cohesiveHardSphereLaw::sphere sphere;
-        typedef cohesiveHardSphereLaw::exchange exchange;
 
         //- The result of one wall collision, repeats included
         struct outcome
+        :
+            public cohesiveHardSphereLaw::immovableOutcome
         {
-            //- The wall captured the particle (Eqs. 20, 21)
-            bool captured;
-
-            //- Regime of the first exchange
-            bool sliding;
-
-            //- Impulses and contact times summed over all exchanges
-            scalar Jna;
-            scalar Jnc;
-            scalar Jt;
-            scalar tc;
-
-            //- Immediate re-collisions (paper reading of Eq. 21)
-            label repeats;
-
-            //- The particle after the collision
-            sphere p;
-
             //- Normal of the (virtual) wall of the first exchange
             vector nWall;
         };
@@ -134,6 +117,9 @@ private:
 
         //- Particle-wall friction coefficient [-]
         scalar f_;
+
+        //- Whether a captured particle is fixed to the wall
+        bool deposition_;
 
         //- Eq. 21 in or out of the capture decision (the pair law's)
         cohesiveHardSphereLaw::tangentialCriterionType tangentialCriterion_;
@@ -224,20 +210,17 @@ public:
             return *cohesion_;
         }
 
+        //- Whether a captured particle is fixed to the wall (deposited)
+        bool deposition() const
+        {
+            return deposition_;
+        }
+
         //- Standard deviation of the wall's tilt [rad]; 0: smooth
         scalar roughness() const
         {
             return roughness_;
         }
-
-        //- Slip velocity of the contact point on the wall
-        static vector Gct(const sphere& p, const vector& n);
-
-        //- One impulse exchange of a particle approaching the wall
-        exchange impulse(const sphere& p, const vector& n) const;
-
-        //- Apply the exchange to the particle
-        static void apply(const exchange& ex, const vector& n, sphere& p);
 
         //- The whole collision of a particle touching the wall of outward
         //  unit normal n and approaching it (n.U > 0); a rough wall draws

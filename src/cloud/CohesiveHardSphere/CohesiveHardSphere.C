@@ -453,7 +453,8 @@ void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
                         mesh.faceCentres()[facei],
                         mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
                         mesh.faces()[facei].points(mesh.points()),
-                        patchLaw_[patch.index()]
+                        patchLaw_[patch.index()],
+                        patch.index()
                     }
                 );
             }
@@ -484,7 +485,8 @@ void Foam::CohesiveHardSphere<CloudType>::localWalls
             referred[i].centre(pts),
             area/mag(area),
             pts,
-            patchLaw_[referred[i].patchIndex()]
+            patchLaw_[referred[i].patchIndex()],
+            referred[i].patchIndex()
         };
     }
 
@@ -521,7 +523,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         os  << walls.size();
         for (const stepCollisions::wallFace& w : walls)
         {
-            os  << w.centre << w.normal << w.points << w.law;
+            os  << w.centre << w.normal << w.points << w.law << w.patch;
         }
         os  << cellWalls;
     }
@@ -541,7 +543,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         for (label i = 0; i < n; ++i)
         {
             stepCollisions::wallFace w;
-            is  >> w.centre >> w.normal >> w.points >> w.law;
+            is  >> w.centre >> w.normal >> w.points >> w.law >> w.patch;
             all.append(w);
         }
         labelListList procCellWalls(is);
@@ -889,7 +891,25 @@ Foam::stepCollisions::counts
 Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
 {
     stepCollisions& step = *step_;
-    step.run(dt, input_.spheres, input_.keys, input_.images);
+    step.run
+    (
+        dt,
+        input_.spheres,
+        input_.keys,
+        input_.images,
+        deposits_,
+        depositPatch_
+    );
+
+    newDeposits_.clear();
+    newDepositPatch_.clear();
+    newDepositTime_.clear();
+    for (label d = step.nGivenDeposits(); d < step.deposits().size(); ++d)
+    {
+        newDeposits_.append(step.deposits()[d]);
+        newDepositPatch_.append(step.depositPatches()[d]);
+        newDepositTime_.append(step.depositTime(d));
+    }
 
     for (stepOutcome& o : outcomes_)
     {
@@ -1051,21 +1071,131 @@ Foam::scalar Foam::CohesiveHardSphere<CloudType>::cloudMass() const
 
 
 template<class CloudType>
+Foam::labelList
+Foam::CohesiveHardSphere<CloudType>::depositingPatches() const
+{
+    DynamicList<label> patches;
+    forAll(patchLaw_, patchi)
+    {
+        const label lawi = patchLaw_[patchi];
+        if (lawi >= 0 && wallLaws_[lawi].deposition())
+        {
+            patches.append(patchi);
+        }
+    }
+    return labelList(patches);
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::addDeposits(const scalar dt)
+{
+    if (Pstream::parRun())
+    {
+        List<sphere> spheres(newDeposits_);
+        labelList patches(newDepositPatch_);
+        scalarList times(newDepositTime_);
+        scalarList data(5*spheres.size());
+        forAll(spheres, d)
+        {
+            data[5*d] = spheres[d].m;
+            data[5*d + 1] = spheres[d].r;
+            for (direction c = 0; c < 3; ++c)
+            {
+                data[5*d + 2 + c] = spheres[d].x[c];
+            }
+        }
+        Pstream::scatter(data);
+        Pstream::scatter(patches);
+        Pstream::scatter(times);
+        newDeposits_.clear();
+        for (label k = 0; k < data.size(); k += 5)
+        {
+            newDeposits_.append
+            (
+                sphere
+                {
+                    data[k],
+                    data[k + 1],
+                    vector(data[k + 2], data[k + 3], data[k + 4]),
+                    Zero,
+                    Zero
+                }
+            );
+        }
+        newDepositPatch_ = patches;
+        newDepositTime_ = times;
+    }
+
+    const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
+    const scalar t0 = this->owner().db().time().value() - dt;
+    forAll(newDeposits_, d)
+    {
+        const sphere& s = newDeposits_[d];
+        const label patchi = newDepositPatch_[d];
+        deposits_.append(s);
+        depositPatch_.append(patchi);
+        ++patchDepositions_[patchi];
+        patchDepositedMass_[patchi] += s.m;
+        if (depositsFile_.valid())
+        {
+            depositsFile_()
+                << t0 + newDepositTime_[d] << tab << patches[patchi].name()
+                << tab << s.x.x() << tab << s.x.y() << tab << s.x.z() << tab
+                << 2*s.r << nl;
+        }
+    }
+    if (depositsFile_.valid() && newDeposits_.size())
+    {
+        depositsFile_().flush();
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::readDeposits()
+{
+    List<vector> x;
+    scalarList d;
+    scalarList m;
+    wordList patchNames;
+    this->getModelProperty("depositPositions", x);
+    this->getModelProperty("depositDiameters", d);
+    this->getModelProperty("depositMasses", m);
+    this->getModelProperty("depositPatches", patchNames);
+    this->getModelProperty("patchDepositions", patchDepositions_);
+    this->getModelProperty("patchDepositedMass", patchDepositedMass_);
+
+    const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
+    forAll(x, k)
+    {
+        deposits_.append(sphere{m[k], 0.5*d[k], x[k], Zero, Zero});
+        depositPatch_.append(patches.findPatchID(patchNames[k]));
+    }
+    patchDepositions_.resize(patches.size(), label(0));
+    patchDepositedMass_.resize(patches.size(), scalar(0));
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::checkBooks
 (
     const label nBefore,
     const scalar massBefore,
-    const label agglomerations
+    const label agglomerations,
+    const label depositions,
+    const scalar depositedMass
 )
 {
     const CloudType& cloud = this->owner();
     const label nAfter = returnReduce(cloud.size(), sumOp<label>());
     const scalar massAfter = cloudMass();
 
+    // In flight and deposited: the mass of the step's start
     if
     (
-        nAfter == nBefore - agglomerations
-     && mag(massAfter - massBefore) <= 1e-12*massBefore
+        nAfter == nBefore - agglomerations - depositions
+     && mag(massAfter + depositedMass - massBefore) <= 1e-12*massBefore
     )
     {
         return;
@@ -1093,9 +1223,11 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
         << ": the books of step " << time.timeIndex() << " (time "
         << time.timeName() << ") do not hold: " << nBefore
         << " parcels before, " << agglomerations << " agglomerations, "
-        << nAfter << " parcels after (expected " << nBefore - agglomerations
-        << "); mass " << massBefore << " kg before, " << massAfter
-        << " kg after.";
+        << depositions << " depositions, " << nAfter
+        << " parcels after (expected "
+        << nBefore - agglomerations - depositions << "); mass " << massBefore
+        << " kg before, " << massAfter << " kg after and " << depositedMass
+        << " kg deposited.";
     if (Pstream::master())
     {
         typedef HashTable<label, labelPair, labelPair::Hash<>> keyCount;
@@ -1188,6 +1320,14 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         << " agglomerations, " << wallCollisions_ << " wall collisions, "
         << wallCaptures_ << " wall captures" << endl;
 
+    if (depositingPatches().size() || step.depositCollisions)
+    {
+        Info<< "    cohesiveHardSphere: " << step.depositions
+            << " depositions (" << step.depositedMass << " kg), "
+            << step.depositCollisions << " collisions with deposits; "
+            << deposits_.size() << " deposits" << endl;
+    }
+
     if (step.overlapping)
     {
         Info<< "    cohesiveHardSphere: " << step.overlapping
@@ -1207,7 +1347,13 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         os  << this->owner().db().time().timeName() << tab
             << collisions_ << tab << bounces_ << tab << agglomerations_ << tab
             << repeats_ << tab << wallCollisions_ << tab << nParcels << tab
-            << wallCaptures_ << endl;
+            << wallCaptures_;
+        for (const label patchi : depositingPatches())
+        {
+            os  << tab << patchDepositions_[patchi] << tab
+                << patchDepositedMass_[patchi];
+        }
+        os  << endl;
     }
 
     if (this->writeTime())
@@ -1218,6 +1364,28 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         this->setModelProperty("repeats", repeats_);
         this->setModelProperty("wallCollisions", wallCollisions_);
         this->setModelProperty("wallCaptures", wallCaptures_);
+        if (depositingPatches().size())
+        {
+            List<vector> x(deposits_.size());
+            scalarList d(deposits_.size());
+            scalarList m(deposits_.size());
+            wordList patchNames(deposits_.size());
+            const polyBoundaryMesh& patches =
+                this->owner().mesh().boundaryMesh();
+            forAll(deposits_, k)
+            {
+                x[k] = deposits_[k].x;
+                d[k] = 2*deposits_[k].r;
+                m[k] = deposits_[k].m;
+                patchNames[k] = patches[depositPatch_[k]].name();
+            }
+            this->setModelProperty("depositPositions", x);
+            this->setModelProperty("depositDiameters", d);
+            this->setModelProperty("depositMasses", m);
+            this->setModelProperty("depositPatches", patchNames);
+            this->setModelProperty("patchDepositions", patchDepositions_);
+            this->setModelProperty("patchDepositedMass", patchDepositedMass_);
+        }
         if (deviates_.valid())
         {
             // The master drew them
@@ -1292,6 +1460,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("wallCaptures", wallCaptures_);
 
     readWalls();
+    readDeposits();
     collectMeshWalls();
     step_.reset
     (
@@ -1319,7 +1488,25 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
         {
             os  << tab << column;
         }
+        for (const label patchi : depositingPatches())
+        {
+            const word& name = owner.mesh().boundaryMesh()[patchi].name();
+            os  << tab << name << "Depositions" << tab
+                << name << "DepositedMass";
+        }
         os  << endl;
+
+        if (depositingPatches().size())
+        {
+            depositsFile_.reset
+            (
+                new OFstream(file_.file().name().path()/"deposits.dat")
+            );
+            depositsFile_()
+                << "# Deposits of cloud " << owner.name()
+                << " as they were fixed" << nl
+                << "# time\tpatch\tx\ty\tz\td" << nl;
+        }
     }
 }
 
@@ -1433,7 +1620,19 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     reduce(counts.approachSpeed, sumOp<scalar>());
 
-    checkBooks(nBefore, massBefore, counts.agglomerations);
+    addDeposits(dt);
+    reduce(counts.depositions, sumOp<label>());
+    reduce(counts.depositCollisions, sumOp<label>());
+    reduce(counts.depositedMass, sumOp<scalar>());
+
+    checkBooks
+    (
+        nBefore,
+        massBefore,
+        counts.agglomerations,
+        counts.depositions,
+        counts.depositedMass
+    );
     writeCounts(counts);
 
     scene_.step(counts, nBefore, dt);

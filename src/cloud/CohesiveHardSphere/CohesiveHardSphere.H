@@ -40,6 +40,10 @@ Description
       the true contact; with a walls dictionary any other
       patchInteractionModel is refused. (Without one, standardWallInteraction
       rebound with e = 1 and mu = 0 is the smooth wall at the centre.)
+    - deposits: with deposition on, a captured particle is fixed where it
+      touched and leaves the cloud; deposits are kept on every processor
+      and in the output properties, met as immovable spheres and grown on,
+      listed in deposits.dat and counted per patch in collisions.dat.
 
     A decomposed run collides the whole cloud in one event sequence: every
     processor sends its particles, the wall faces near them and the
@@ -215,6 +219,23 @@ private:
         //- The rough walls' deviates (null without rough walls)
         autoPtr<normalDeviates> deviates_;
 
+        //- Deposits, on every processor: spheres fixed to the walls (and
+        //  to each other), and the patch each grew on
+        DynamicList<sphere> deposits_;
+        DynamicList<label> depositPatch_;
+
+        //- The step's new deposits and when in the step they were fixed
+        DynamicList<sphere> newDeposits_;
+        DynamicList<label> newDepositPatch_;
+        DynamicList<scalar> newDepositTime_;
+
+        //- Cumulative depositions and deposited mass, by patch
+        labelList patchDepositions_;
+        scalarList patchDepositedMass_;
+
+        //- postProcessing/.../deposits.dat: time, patch, position, diameter
+        autoPtr<OFstream> depositsFile_;
+
         //- Moves collided parcels and new agglomerates
         ParcelMover<CloudType> mover_;
 
@@ -363,12 +384,23 @@ private:
         //- Mass of the cloud over all processors, a particle a parcel
         scalar cloudMass() const;
 
+        //- Add the step's new deposits on every processor, and list them
+        void addDeposits(const scalar dt);
+
+        //- Deposits of the run this one continues
+        void readDeposits();
+
+        //- Wall patches whose law deposits
+        labelList depositingPatches() const;
+
         //- Stop when the step's parcel and mass books do not hold
         void checkBooks
         (
             const label nBefore,
             const scalar massBefore,
-            const label agglomerations
+            const label agglomerations,
+            const label depositions,
+            const scalar depositedMass
         );
 
         //- Write the counters: file, log, output properties

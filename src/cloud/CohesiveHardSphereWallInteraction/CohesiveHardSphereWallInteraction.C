@@ -15,11 +15,14 @@ template<class CloudType>
 Foam::CohesiveHardSphereWallInteraction<CloudType>::
 CohesiveHardSphereWallInteraction
 (
-    const dictionary&,
+    const dictionary& dict,
     CloudType& owner
 )
 :
-    PatchInteractionModel<CloudType>(owner)
+    // No coefficients of its own: those of the collision model it serves,
+    // cohesiveHardSphereCoeffs, stand for them (its output properties need
+    // a named model)
+    PatchInteractionModel<CloudType>(dict, owner, typeName)
 {}
 
 

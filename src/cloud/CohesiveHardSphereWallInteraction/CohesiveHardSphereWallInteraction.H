@@ -27,7 +27,9 @@ Description
 
     A particle that reaches a patch that is not a wall escapes.
 
-    Usage, in constant/kinematicCloudProperties, subModels (no Coeffs):
+    Usage, in constant/kinematicCloudProperties, subModels (no coefficients
+    of its own; it needs collisionModel cohesiveHardSphere, whose
+    cohesiveHardSphereCoeffs stand for them):
     \verbatim
     patchInteractionModel cohesiveHardSphere;
     \endverbatim

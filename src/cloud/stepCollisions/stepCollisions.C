@@ -23,7 +23,8 @@ Foam::stepCollisions::stepCollisions
     wallLaws_(wallLaws),
     deviates_(deviates),
     deltaT_(0),
-    nStart_(0)
+    nStart_(0),
+    nFixedStart_(0)
 {}
 
 
@@ -154,6 +155,12 @@ void Foam::stepCollisions::neighboursOf
         for (const label p : found)
         {
             image nbr{items_[p].index, items_[p].shift - s};
+            if (nbr.index < 0)
+            {
+                // A deposit (index -1 - d)
+                nbrs.append(nbr);
+                continue;
+            }
             resolve(nbr.index, nbr.shift);
             if (nbr.index != i)
             {
@@ -198,7 +205,7 @@ void Foam::stepCollisions::queuePair
         return;
     }
 
-    queue_.push(event{t + tau, i, b, -1, shift, version_[i], version_[b]});
+    queue_.push(event{t + tau, i, b, -1, -1, shift, version_[i], version_[b]});
 }
 
 
@@ -255,7 +262,76 @@ void Foam::stepCollisions::queueWall
         return;
     }
 
-    queue_.push(event{t + tau, i, -1, w, Zero, version_[i], -1});
+    queue_.push(event{t + tau, i, -1, w, -1, Zero, version_[i], -1});
+}
+
+
+void Foam::stepCollisions::queueFixed
+(
+    const label i,
+    const label d,
+    const vector& shift,
+    const scalar t
+)
+{
+    const sphere& si = spheres_[i];
+    const sphere& sd = fixed_[d];
+
+    const scalar tau =
+        contactTime(sd.x + shift - positionAt(i, t), -si.U, si.r + sd.r);
+
+    if (tau < 0 || t + tau > deltaT_)
+    {
+        return;
+    }
+
+    queue_.push(event{t + tau, i, -1, -1, d, shift, version_[i], -1});
+}
+
+
+void Foam::stepCollisions::deposit
+(
+    const label a,
+    const scalar t,
+    const label patch
+)
+{
+    sphere s(spheres_[a]);
+    s.x = positionAt(a, t);
+    s.U = Zero;
+    s.omega = Zero;
+
+    const label d = fixed_.size();
+    fixed_.append(s);
+    fixedPatch_.append(patch);
+    fixedTime_.append(t);
+    deposited_[a] = true;
+    ++version_[a];
+    ++counts_.depositions;
+    counts_.depositedMass += s.m;
+
+    const vector rr(s.r, s.r, s.r);
+    const boundBox box(s.x - rr, s.x + rr);
+    items_.append(image{-1 - d, Zero});
+    grid_.add(box);
+
+    // The spheres whose paths may meet it from now on (each later path
+    // finds it by itself)
+    DynamicList<label> found;
+    grid_.overlapping(box, found);
+    for (const label p : found)
+    {
+        image nbr(items_[p]);
+        if (nbr.index < 0)
+        {
+            continue;
+        }
+        resolve(nbr.index, nbr.shift);
+        if (nbr.index != a && !deposited_[nbr.index])
+        {
+            queueFixed(nbr.index, d, -nbr.shift, t);
+        }
+    }
 }
 
 
@@ -270,7 +346,14 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
 
     for (const image& nbr : nbrs)
     {
-        queuePair(i, nbr.index, nbr.shift, t);
+        if (nbr.index < 0)
+        {
+            queueFixed(i, -1 - nbr.index, nbr.shift, t);
+        }
+        else
+        {
+            queuePair(i, nbr.index, nbr.shift, t);
+        }
     }
 
     for (const label w : source_.wallFaces(host_[i]))
@@ -338,6 +421,7 @@ void Foam::stepCollisions::collidePair(const event& ev)
         lastTime_.append(-1);
         lastWall_.append(-1);
         lastWallTime_.append(-1);
+        deposited_.append(false);
         pathItem_.append(-1);
 
         successor_[a] = k;
@@ -391,35 +475,86 @@ void Foam::stepCollisions::collideWall(const event& ev)
 
     const wallFace& wf = source_.walls()[ev.wall];
     const vector& n = wf.normal;
-    sphere& s = spheres_[a];
-    s.x = positionAt(a, t);
+    ++counts_.wallCollisions;
 
     if (wf.law < 0)
     {
         // Smooth wall, restitution 1: the normal velocity reverses, the
         // spin stays
+        sphere& s = spheres_[a];
+        s.x = positionAt(a, t);
         s.U -= 2*(s.U & n)*n;
     }
     else
     {
+        const cohesiveHardSphereWallLaw& law = wallLaws_[wf.law];
+        sphere p(spheres_[a]);
+        p.x = positionAt(a, t);
         const cohesiveHardSphereWallLaw::outcome result
         (
-            wallLaws_[wf.law].collide(s, n, deviates_)
+            law.collide(p, n, deviates_)
         );
-        s.U = result.p.U;
-        s.omega = result.p.omega;
         counts_.wallRepeats += result.repeats;
         if (result.captured)
         {
             ++counts_.wallCaptures;
+            if (law.deposition())
+            {
+                deposit(a, t, wf.patch);
+                return;
+            }
         }
+        sphere& s = spheres_[a];
+        s.x = p.x;
+        s.U = result.p.U;
+        s.omega = result.p.omega;
         lastWall_[a] = ev.wall;
         lastWallTime_[a] = t;
     }
     tLast_[a] = t;
     ++version_[a];
     ++nCollided_[a];
-    ++counts_.wallCollisions;
+
+    queueAll(a, t);
+}
+
+
+void Foam::stepCollisions::collideFixed(const event& ev)
+{
+    const label a = ev.a;
+    const scalar t = ev.time;
+
+    if (nCollided_[a] >= maxCollisionsPerSphere)
+    {
+        ++counts_.capped;
+        return;
+    }
+
+    sphere p1(spheres_[a]);
+    p1.x = positionAt(a, t);
+    sphere p2(fixed_[ev.fixed]);
+    p2.x += ev.shift;
+
+    const cohesiveHardSphereLaw::immovableOutcome result
+    (
+        law_.collideFixed(p1, p2)
+    );
+    ++counts_.depositCollisions;
+    counts_.repeats += result.repeats;
+
+    if (result.captured)
+    {
+        deposit(a, t, fixedPatch_[ev.fixed]);
+        return;
+    }
+
+    sphere& s = spheres_[a];
+    s.x = p1.x;
+    s.U = result.p.U;
+    s.omega = result.p.omega;
+    tLast_[a] = t;
+    ++version_[a];
+    ++nCollided_[a];
 
     queueAll(a, t);
 }
@@ -432,7 +567,9 @@ void Foam::stepCollisions::run
     const scalar deltaT,
     DynamicList<sphere>& start,
     DynamicList<labelPair>& keys,
-    const UList<image>& images
+    const UList<image>& images,
+    const UList<sphere>& deposits,
+    const labelUList& depositPatches
 )
 {
     const label n = start.size();
@@ -475,6 +612,12 @@ void Foam::stepCollisions::run
     }
     parents_.clear();
     parents_.setSize(n, labelPair(-1, -1));
+    deposited_.clear();
+    deposited_.setSize(n, false);
+    fixed_ = deposits;
+    fixedPatch_ = depositPatches;
+    fixedTime_.clear();
+    nFixedStart_ = deposits.size();
 
     // The grid's items: the given spheres, then their images
     items_.clear();
@@ -492,6 +635,13 @@ void Foam::stepCollisions::run
         startBoxes_.append(boundBox(bb.min() + im.shift, bb.max() + im.shift));
         imageShifts_(im.index).append(im.shift);
     }
+    forAll(fixed_, d)
+    {
+        const sphere& s = fixed_[d];
+        const vector rr(s.r, s.r, s.r);
+        items_.append(image{-1 - d, Zero});
+        startBoxes_.append(boundBox(s.x - rr, s.x + rr));
+    }
     grid_.reset(startBoxes_);
 
     // Pairs of a sphere with a sphere or an image (items after the given
@@ -500,8 +650,17 @@ void Foam::stepCollisions::run
     (
         [this](const label p, const label q)
         {
+            const image& a = items_[p];
             const image& b = items_[q];
-            if (p < nStart_ && b.index != p)
+            if (b.index < 0)
+            {
+                // A deposit (the last items), met by a sphere or an image
+                if (a.index >= 0)
+                {
+                    queueFixed(a.index, -1 - b.index, b.shift - a.shift, 0);
+                }
+            }
+            else if (p < nStart_ && b.index != p)
             {
                 queuePair(p, b.index, b.shift, 0);
             }
@@ -534,7 +693,11 @@ void Foam::stepCollisions::run
             continue;
         }
 
-        if (ev.b < 0)
+        if (ev.fixed >= 0)
+        {
+            collideFixed(ev);
+        }
+        else if (ev.b < 0)
         {
             collideWall(ev);
         }

@@ -39,6 +39,12 @@ Description
     rebounds the sphere smoothly with restitution 1, keeping its spin
     (Kosinski & Hoffmann, Section 7).
 
+    Deposits are immovable spheres: given ones (fixed in earlier steps) and
+    those a wall law with deposition on fixes where they touched, at rest.
+    A sphere meets a deposit as an immovable body (the pair law's
+    collideFixed) and is fixed onto it when captured, a deposit of the same
+    patch; deposits never move.
+
     Each sphere carries a key unique over all processors (origProc,
     origId); an agglomerate has the smallest key of its parents, and
     origin() names the given sphere of that key, so that the agglomerate
@@ -105,6 +111,9 @@ public:
 
             //- Index of the face's wall law; -1: smooth and elastic
             label law;
+
+            //- Index of the face's patch
+            label patch;
         };
 
         //- Walls a sphere may touch: supplied by the cloud (or a test)
@@ -136,6 +145,13 @@ public:
             //- Immediate re-collisions with walls
             label wallRepeats = 0;
 
+            //- Collisions with deposits
+            label depositCollisions = 0;
+
+            //- Spheres fixed as deposits, and their mass [kg]
+            label depositions = 0;
+            scalar depositedMass = 0;
+
             //- Collisions of pairs that overlapped when found
             label overlapping = 0;
 
@@ -161,8 +177,9 @@ private:
         {
             scalar time;
             label a;
-            label b;                // -1 for a wall
+            label b;                // -1 for a wall or a deposit
             label wall;
+            label fixed;            // the deposit, or -1
             vector shift;
             label versionA;
             label versionB;
@@ -172,7 +189,9 @@ private:
             {
                 if (time != other.time) return time > other.time;
                 if (a != other.a) return a > other.a;
-                return b > other.b;
+                if (b != other.b) return b > other.b;
+                if (wall != other.wall) return wall > other.wall;
+                return fixed > other.fixed;
             }
         };
 
@@ -232,8 +251,19 @@ private:
         DynamicList<label> lastWall_;
         DynamicList<scalar> lastWallTime_;
 
-        //- Items of the grid: the given spheres, their images, then the
-        //  spheres whose paths changed
+        //- Deposits: the given ones, then those of the step; their patches,
+        //  and when in the step the new ones were fixed
+        DynamicList<sphere> fixed_;
+        DynamicList<label> fixedPatch_;
+        DynamicList<scalar> fixedTime_;
+        label nFixedStart_;
+
+        //- Spheres fixed as deposits in the step
+        DynamicList<bool> deposited_;
+
+        //- Items of the grid: the given spheres, their images, the given
+        //  deposits (index -1 - deposit), then the spheres whose paths
+        //  changed and the new deposits
         DynamicList<image> items_;
 
         //- Shifts of the images of the given spheres that have images
@@ -290,6 +320,21 @@ private:
 
         //- Queue the next wall contact of sphere i with wall w, from t
         void queueWall(const label i, const label w, const scalar t);
+
+        //- Queue the contact of sphere i with deposit d seen at
+        //  x_d + shift, from t
+        void queueFixed
+        (
+            const label i,
+            const label d,
+            const vector& shift,
+            const scalar t
+        );
+
+        //- Fix sphere a where it is at t, a deposit of the patch
+        void deposit(const label a, const scalar t, const label patch);
+
+        void collideFixed(const event& ev);
 
         void collidePair(const event& ev);
 
@@ -377,7 +422,9 @@ public:
             const scalar deltaT,
             DynamicList<sphere>& start,
             DynamicList<labelPair>& keys,
-            const UList<image>& images
+            const UList<image>& images,
+            const UList<sphere>& deposits = UList<sphere>(),
+            const labelUList& depositPatches = labelUList()
         );
 
         //- Number of spheres: given ones first, then those made in the step
@@ -389,10 +436,32 @@ public:
         //- Sphere i at the end of the step (position in its frame)
         sphere final(const label i) const;
 
-        //- Whether sphere i exists at the end of the step
+        //- Whether sphere i exists at the end of the step, in flight
         bool alive(const label i) const
         {
-            return successor_[i] < 0;
+            return successor_[i] < 0 && !deposited_[i];
+        }
+
+        //- The deposits, the given ones first; their patches and when in
+        //  the step the new ones were fixed (from index nGivenDeposits())
+        const DynamicList<sphere>& deposits() const
+        {
+            return fixed_;
+        }
+
+        const DynamicList<label>& depositPatches() const
+        {
+            return fixedPatch_;
+        }
+
+        scalar depositTime(const label d) const
+        {
+            return fixedTime_[d - nFixedStart_];
+        }
+
+        label nGivenDeposits() const
+        {
+            return nFixedStart_;
         }
 
         //- Whether sphere i collided in the step
