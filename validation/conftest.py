@@ -10,7 +10,7 @@ sys.path.insert(0, HERE)
 # tests that run an OpenFOAM case (test_cloud, test_parallel, ...) are in the
 # full suite only
 FAST_MODULES = {"test_law", "test_inputs", "test_hertz_dmt", "test_regime_map",
-                "test_setup", "test_single_contact", "test_scheduler"}
+                "test_setup", "test_single_contact", "test_scheduler", "test_walls"}
 
 
 def pytest_configure(config):

@@ -163,6 +163,29 @@ public:
             sphere agglomerate;
         };
 
+        //- The result of a collision with an immovable body (a wall, a
+        //  deposit: infinite mass, at rest), repeats included
+        struct immovableOutcome
+        {
+            //- The body captured the sphere (Eqs. 20, 21)
+            bool captured;
+
+            //- Regime of the first exchange
+            bool sliding;
+
+            //- Impulses and contact times summed over all exchanges
+            scalar Jna;
+            scalar Jnc;
+            scalar Jt;
+            scalar tc;
+
+            //- Immediate re-collisions (paper reading of Eq. 21)
+            label repeats;
+
+            //- The sphere after the collision
+            sphere p;
+        };
+
 
     // Static data
 
@@ -256,6 +279,31 @@ public:
             //- Slip velocity of the contact point, Gct0 (Eq. 10)
             static vector Gct(const sphere& p1, const sphere& p2, const vector& n);
 
+            //- One impulse exchange of a contact of effective mass mEff and
+            //  radius rEff approaching along n at the relative velocity G0
+            //  with the contact point's slip Gct0, for restitution e,
+            //  friction f and a cohesion law: of a pair, or of a sphere
+            //  and a wall (cohesiveHardSphereWallLaw)
+            static exchange impulse
+            (
+                const scalar mEff,
+                const scalar rEff,
+                const vector& n,
+                const vector& G0,
+                const vector& Gct0,
+                const scalar e,
+                const scalar f,
+                const cohesionModel& cohesion
+            );
+
+            //- Whether the exchange captures (Eq. 20, and Eq. 21 when
+            //  sliding under tangentialCriterion paper)
+            static bool captures
+            (
+                const exchange& ex,
+                const tangentialCriterionType tangentialCriterion
+            );
+
             //- One impulse exchange of a pair approaching along n
             exchange impulse
             (
@@ -282,10 +330,42 @@ public:
             //- The whole collision of an approaching pair in contact
             outcome collide(const sphere& p1, const sphere& p2) const;
 
+            //- The exchanges of sphere p with an immovable body it meets
+            //  along n (m* = m; rEff: r of a wall, r* of a deposit) until
+            //  it bounces or the body captures it
+            static immovableOutcome collideImmovable
+            (
+                const sphere& p,
+                const vector& n,
+                const scalar rEff,
+                const scalar e,
+                const scalar f,
+                const cohesionModel& cohesion,
+                const tangentialCriterionType tangentialCriterion
+            );
+
+            //- The collision of sphere p1 with the immovable sphere p2 (a
+            //  deposit), by this law's coefficients
+            immovableOutcome collideFixed
+            (
+                const sphere& p1,
+                const sphere& p2
+            ) const;
+
             //- Normal approach speed below which Eq. 20 captures a pair of
             //  effective mass mEff and radius rEff [m/s] (0 without
             //  cohesion; Jn,c/n.G0 falls with n.G0 for every law)
             scalar criticalSpeed(const scalar mEff, const scalar rEff) const;
+
+            //- The same for restitution e and a cohesion law (of a pair,
+            //  or of a sphere and a wall)
+            static scalar criticalSpeed
+            (
+                const cohesionModel& cohesion,
+                const scalar e,
+                const scalar mEff,
+                const scalar rEff
+            );
 };
 
 

@@ -38,9 +38,29 @@ Description
     omega2; for an agglomerate d, x, U, omega. SI units, 17 significant
     digits.
 
+    Particle-wall collisions by the wall law (cohesiveHardSphereCoeffs'
+    walls dictionary; the particles' material as the cloud's
+    constantProperties gives it), each listed hit once:
+    \verbatim
+    constantProperties { youngsModulus 7e10; poissonsRatio 0.16; }
+    wallHits
+    (
+        {
+            d 10e-6; rho 2200;                  // [m], [kg/m3]
+            U (0 -0.03 0); omega (0 0 0);       // [m/s], [rad/s]
+            n (0 -1 0);                         // the wall's outward normal
+            patch lowerWall;                    // optional: its overrides
+        }
+    );
+    \endverbatim
+    Output keys: outcome (bounce | captured), regime, Jna, Jnc, Jt, tc,
+    repeats, U, omega, nWall (the normal of the first exchange: the
+    virtual wall's on a rough wall, whose tilts the walls' seed draws, one
+    stream over the hits in order).
+
 \*---------------------------------------------------------------------------*/
 
-#include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
 #include "mathematicalConstants.H"
 #include "applicationIO.H"
 
@@ -89,6 +109,42 @@ cohesiveHardSphereLaw::sphere readSphere
     return p;
 }
 
+//- One wall hit's particle and the wall's outward unit normal
+cohesiveHardSphereLaw::sphere readWallHit
+(
+    const dictionary& hitDict,
+    const label hiti,
+    vector& n
+)
+{
+    const scalar d = positive(hitDict, "d", hiti);
+    const scalar rho = positive(hitDict, "rho", hiti);
+
+    cohesiveHardSphereLaw::sphere p;
+    p.r = d/2;
+    p.m = rho*constant::mathematical::pi*pow3(d)/6;
+    p.x = Zero;
+    p.U = hitDict.get<vector>("U", keyType::LITERAL);
+    p.omega = hitDict.get<vector>("omega", keyType::LITERAL);
+
+    n = hitDict.get<vector>("n", keyType::LITERAL);
+    if (!(mag(n) > 0))
+    {
+        FatalIOErrorInFunction(hitDict)
+            << "wallHits[" << hiti << "]: n = " << n << " must not be zero"
+            << nl << exit(FatalIOError);
+    }
+    n /= mag(n);
+    if (!((n & p.U) > 0))
+    {
+        FatalIOErrorInFunction(hitDict)
+            << "wallHits[" << hiti << "]: the particle does not approach the"
+            << " wall: n.U = " << (n & p.U) << " m/s must be > 0" << nl
+            << exit(FatalIOError);
+    }
+    return p;
+}
+
 } // End anonymous namespace
 
 
@@ -111,7 +167,14 @@ int main(int argc, char *argv[])
         " the first exchange), Jna, Jnc, Jt [N s] and tc [s] (summed over the"
         " exchanges of the collision), repeats (immediate re-collisions of"
         " the paper reading of Eq. 21); after a bounce U1, U2, omega1, omega2;"
-        " for an agglomerate d, x, U, omega."
+        " for an agglomerate d, x, U, omega.\n"
+        "With a walls sub-dictionary, the particles' material in"
+        " constantProperties { youngsModulus; poissonsRatio; } and a list"
+        " 'wallHits' of entries { d; rho; U; omega; n; } (n the wall's outward"
+        " normal, n.U > 0; optionally patch, for its overrides), each hit is"
+        " collided once by the wall law: outcome (bounce|captured), regime,"
+        " Jna, Jnc, Jt, tc, repeats, U, omega, nWall (the first exchange's"
+        " normal: a rough wall's virtual one, drawn from the walls' seed)."
     );
     argList::addArgument("dictFile", "The dictionary file of coefficients and pairs");
     applicationIO::noCase();
@@ -119,12 +182,13 @@ int main(int argc, char *argv[])
     argList args(argc, argv);
     const dictionary dict(applicationIO::readDictFile(args));
 
-    const cohesiveHardSphereLaw law
-    (
-        dict.subDict("cohesiveHardSphereCoeffs")
-    );
+    const dictionary& coeffs = dict.subDict("cohesiveHardSphereCoeffs");
+    const cohesiveHardSphereLaw law(coeffs);
 
-    const List<dictionary> pairs(dict.lookup("pairs"));
+    const List<dictionary> pairs
+    (
+        dict.getOrDefault<List<dictionary>>("pairs", List<dictionary>())
+    );
 
     forAll(pairs, pairi)
     {
@@ -185,6 +249,78 @@ int main(int argc, char *argv[])
                 << ", \"omega2\": " << array(result.p2.omega);
         }
         std::cout << "}" << std::endl;
+    }
+
+    const List<dictionary> hits
+    (
+        dict.getOrDefault<List<dictionary>>("wallHits", List<dictionary>())
+    );
+    if (hits.size() && !coeffs.found("walls", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "wallHits need a walls dictionary in " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+
+    // One stream for the rough walls of all hits, in their order
+    autoPtr<normalDeviates> deviates;
+    if (hits.size())
+    {
+        const dictionary& walls = coeffs.subDict("walls");
+        if (walls.found("seed", keyType::LITERAL))
+        {
+            deviates.reset
+            (
+                new normalDeviates(walls.get<label>("seed", keyType::LITERAL))
+            );
+        }
+    }
+
+    forAll(hits, hiti)
+    {
+        dictionary hitDict(hits[hiti]);
+        hitDict.name() = dict.name() + "/wallHits/" + Foam::name(hiti);
+
+        const cohesiveHardSphereWallLaw wallLaw
+        (
+            cohesiveHardSphereWallLaw::coeffsFor
+            (
+                coeffs.subDict("walls"),
+                hitDict.getOrDefault<word>("patch", word::null),
+                wordList()
+            ),
+            coeffs,
+            dict.subDict("constantProperties")
+        );
+
+        if (wallLaw.roughness() > 0 && !deviates.valid())
+        {
+            FatalIOErrorInFunction(coeffs.subDict("walls"))
+                << "A rough wall (roughness > 0) needs the keyword 'seed' in "
+                << coeffs.subDict("walls").name() << nl
+                << exit(FatalIOError);
+        }
+
+        vector n;
+        const cohesiveHardSphereLaw::sphere p(readWallHit(hitDict, hiti, n));
+        const cohesiveHardSphereWallLaw::outcome result
+        (
+            wallLaw.collide(p, n, deviates.get())
+        );
+
+        std::cout
+            << "{\"outcome\": "
+            << quoted(result.captured ? "captured" : "bounce")
+            << ", \"regime\": " << quoted(result.sliding ? "slide" : "stick")
+            << ", \"Jna\": " << number(result.Jna)
+            << ", \"Jnc\": " << number(result.Jnc)
+            << ", \"Jt\": " << number(result.Jt)
+            << ", \"tc\": " << number(result.tc)
+            << ", \"repeats\": " << result.repeats
+            << ", \"U\": " << array(result.p.U)
+            << ", \"omega\": " << array(result.p.omega)
+            << ", \"nWall\": " << array(result.nWall)
+            << "}" << std::endl;
     }
 
     return 0;

@@ -12,6 +12,7 @@ License
 #include "HashTable.H"
 #include "HashSet.H"
 #include "OStringStream.H"
+#include "mathematicalConstants.H"
 
 #include <chrono>
 
@@ -243,6 +244,211 @@ void Foam::CohesiveHardSphere<CloudType>::checkParcel
 
 
 template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::readWalls()
+{
+    CloudType& cloud = this->owner();
+    const polyBoundaryMesh& patches = cloud.mesh().boundaryMesh();
+    patchLaw_.setSize(patches.size(), label(-1));
+
+    handOff_ = dynamic_cast<wallInteraction*>(&cloud.patchInteraction());
+
+    const dictionary* walls =
+        this->coeffDict().findDict("walls", keyType::LITERAL);
+    if (!walls)
+    {
+        Info<< "    cohesiveHardSphere: no walls dictionary: smooth elastic"
+            << " walls (restitution 1, no friction, no adhesion), as the"
+            << " paper's" << endl;
+        return;
+    }
+
+    if (!handOff_)
+    {
+        const dictionary& models = cloud.subModelProperties();
+        FatalIOErrorInFunction(models)
+            << "Bad value of keyword 'patchInteractionModel' in dictionary "
+            << models.name() << ": patchInteractionModel = "
+            << models.get<word>("patchInteractionModel")
+            << " would apply a wall law of its own where a particle's centre"
+            << " reaches a wall within a step, beside the walls law of "
+            << walls->name() << "; use patchInteractionModel"
+            << " cohesiveHardSphere, which hands those hits to the walls"
+            << " law" << nl << exit(FatalIOError);
+    }
+
+    // Every override names a wall patch or a group of wall patches
+    wordList wallPatches;
+    for (const polyPatch& pp : patches)
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            wallPatches.append(pp.name());
+        }
+    }
+    const dictionary* overrides = walls->findDict("patches", keyType::LITERAL);
+    if (overrides)
+    {
+        for (const entry& e : *overrides)
+        {
+            bool named = false;
+            for (const polyPatch& pp : patches)
+            {
+                named = named
+                 || (
+                        isA<wallPolyPatch>(pp)
+                     && (pp.name() == e.keyword() || pp.inGroup(e.keyword()))
+                    );
+            }
+            if (!named || !e.isDict())
+            {
+                FatalIOErrorInFunction(*overrides)
+                    << "Bad entry '" << e.keyword() << "' in dictionary "
+                    << overrides->name() << ": it must be a dictionary named"
+                    << " after a wall patch or a group of wall patches; the"
+                    << " wall patches are " << wallPatches << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // The plane of a 2-D mesh, in which the walls tilt
+    vector planeNormal(Zero);
+    if (cloud.mesh().nSolutionD() == 2)
+    {
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (cloud.mesh().solutionD()[d] < 0)
+            {
+                planeNormal[d] = 1;
+            }
+        }
+    }
+
+    // One law for the walls dictionary, one for each override in use
+    HashTable<label, word> lawOf;
+    auto lawFor = [&](const dictionary& coeffs)
+    {
+        label lawi = lawOf.lookup(coeffs.name(), -1);
+        if (lawi < 0)
+        {
+            lawi = wallLaws_.size();
+            wallLaws_.append
+            (
+                new cohesiveHardSphereWallLaw
+                (
+                    coeffs,
+                    this->coeffDict(),
+                    cloud.constProps().dict(),
+                    planeNormal
+                )
+            );
+            lawOf.insert(coeffs.name(), lawi);
+        }
+        return lawi;
+    };
+    lawFor(cohesiveHardSphereWallLaw::coeffsFor(*walls, word::null, wordList()));
+
+    for (const polyPatch& pp : patches)
+    {
+        if (isA<wallPolyPatch>(pp))
+        {
+            const dictionary coeffs
+            (
+                cohesiveHardSphereWallLaw::coeffsFor
+                (
+                    *walls,
+                    pp.name(),
+                    pp.inGroups()
+                )
+            );
+            const label lawi = lawFor(coeffs);
+            patchLaw_[pp.index()] = lawi;
+            const cohesiveHardSphereWallLaw& law = wallLaws_[lawi];
+            Info<< "    cohesiveHardSphere: wall " << pp.name() << ": e "
+                << law.e() << ", f " << law.f() << ", cohesion "
+                << coeffs.get<word>("cohesion") << ", roughness "
+                << law.roughness()*180/constant::mathematical::pi
+                << " deg (" << coeffs.name() << ")" << endl;
+        }
+    }
+
+    bool rough = false;
+    for (const cohesiveHardSphereWallLaw& law : wallLaws_)
+    {
+        rough = rough || law.roughness() > 0;
+    }
+    if (rough)
+    {
+        // The draws of the run this one continues
+        label draws = 0;
+        this->getModelProperty("roughnessDraws", draws);
+        deviates_.reset
+        (
+            new normalDeviates(walls->get<label>("seed", keyType::LITERAL), draws)
+        );
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::unMirror
+(
+    const UList<labelPair>& keys,
+    const UList<scalar>& fractions,
+    const UList<point>& points,
+    const UList<vector>& normals,
+    const scalar dt
+)
+{
+    handedOff_ = boolList(input_.spheres.size(), false);
+    if (keys.empty())
+    {
+        return;
+    }
+
+    typedef HashTable<label, labelPair, labelPair::Hash<>> keyTable;
+    keyTable indexOf;
+    forAll(input_.keys, i)
+    {
+        indexOf.set(input_.keys[i], i);
+    }
+
+    // The unobstructed end of each path, the latest reflection undone
+    // first
+    Map<point> endOf;
+    labelList order;
+    sortedOrder(fractions, order);
+    forAllReverse(order, k)
+    {
+        const label hit = order[k];
+        const label i = indexOf.lookup(keys[hit], -1);
+        if (i < 0)
+        {
+            FatalErrorInFunction
+                << "Particle " << keys[hit] << " hit a wall in the tracking"
+                << " but is not in the cloud" << exit(FatalError);
+        }
+        if (!endOf.found(i))
+        {
+            endOf.set(i, input_.xEnd[i]);
+        }
+        const vector& n = normals[hit];
+        point& x = endOf[i];
+        x -= 2*((x - points[hit]) & n)*n;
+        vector& U = input_.spheres[i].U;
+        U -= 2*(U & n)*n;
+    }
+
+    forAllConstIters(endOf, iter)
+    {
+        sphere& s = input_.spheres[iter.key()];
+        s.x = iter.val() - s.U*dt;
+        handedOff_[iter.key()] = true;
+    }
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
 {
     const polyMesh& mesh = this->owner().mesh();
@@ -262,7 +468,9 @@ void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
                     {
                         mesh.faceCentres()[facei],
                         mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
-                        mesh.faces()[facei].points(mesh.points())
+                        mesh.faces()[facei].points(mesh.points()),
+                        patchLaw_[patch.index()],
+                        patch.index()
                     }
                 );
             }
@@ -288,8 +496,14 @@ void Foam::CohesiveHardSphere<CloudType>::localWalls
     {
         const pointField& pts = referred[i].points();
         const vector area(referred[i].areaNormal(pts));
-        walls[nMesh + i] =
-            stepCollisions::wallFace{referred[i].centre(pts), area/mag(area), pts};
+        walls[nMesh + i] = stepCollisions::wallFace
+        {
+            referred[i].centre(pts),
+            area/mag(area),
+            pts,
+            patchLaw_[referred[i].patchIndex()],
+            referred[i].patchIndex()
+        };
     }
 
     const labelListList& dwfil = il_->dwfil();
@@ -325,7 +539,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         os  << walls.size();
         for (const stepCollisions::wallFace& w : walls)
         {
-            os  << w.centre << w.normal << w.points;
+            os  << w.centre << w.normal << w.points << w.law << w.patch;
         }
         os  << cellWalls;
     }
@@ -345,7 +559,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherWalls
         for (label i = 0; i < n; ++i)
         {
             stepCollisions::wallFace w;
-            is  >> w.centre >> w.normal >> w.points;
+            is  >> w.centre >> w.normal >> w.points >> w.law >> w.patch;
             all.append(w);
         }
         labelListList procCellWalls(is);
@@ -543,6 +757,26 @@ void Foam::CohesiveHardSphere<CloudType>::gather()
         keysBefore_.append(key);
         parcels_.append(&p);
     }
+
+    if (!Pstream::parRun())
+    {
+        if (handOff_)
+        {
+            unMirror
+            (
+                handOff_->keys(),
+                handOff_->fractions(),
+                handOff_->points(),
+                handOff_->normals(),
+                dt
+            );
+            handOff_->clearHits();
+        }
+        else
+        {
+            handedOff_ = boolList(input_.spheres.size(), false);
+        }
+    }
 }
 
 
@@ -636,6 +870,17 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         writeSpheres(os, input_.spheres);
         os  << input_.keys << input_.xEnd << input_.cellOf << exported_
             << seenKeys_ << seenAt_;
+        if (handOff_)
+        {
+            os  << handOff_->keys() << handOff_->fractions()
+                << handOff_->points() << handOff_->normals();
+            handOff_->clearHits();
+        }
+        else
+        {
+            os  << List<labelPair>() << scalarList() << pointField()
+                << vectorField();
+        }
     }
     pBufs.finishedSends();
 
@@ -654,6 +899,10 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
     keyTable exportedIndex;
     List<List<labelPair>> seenKeys(nProcs);
     List<List<point>> seenAt(nProcs);
+    DynamicList<labelPair> hitKeys;
+    DynamicList<scalar> hitFractions;
+    DynamicList<point> hitPoints;
+    DynamicList<vector> hitNormals;
 
     for (label proci = 0; proci < nProcs; ++proci)
     {
@@ -667,6 +916,10 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         const labelList cellOf(is);
         const labelList exported(is);
         is  >> seenKeys[proci] >> seenAt[proci];
+        hitKeys.append(List<labelPair>(is));
+        hitFractions.append(scalarList(is));
+        hitPoints.append(pointField(is));
+        hitNormals.append(vectorField(is));
 
         input_.keys.append(keys);
         input_.xEnd.append(xEnd);
@@ -678,6 +931,15 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
         }
     }
     input_.offsets[nProcs] = input_.spheres.size();
+
+    unMirror
+    (
+        hitKeys,
+        hitFractions,
+        hitPoints,
+        hitNormals,
+        this->owner().solution().trackTime()
+    );
 
     const List<vector>& translations = periods_.translations();
     HashSet<labelPair, labelPair::Hash<>> imaged;
@@ -736,7 +998,25 @@ Foam::stepCollisions::counts
 Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
 {
     stepCollisions& step = *step_;
-    step.run(dt, input_.spheres, input_.keys, input_.images);
+    step.run
+    (
+        dt,
+        input_.spheres,
+        input_.keys,
+        input_.images,
+        deposits_,
+        depositPatch_
+    );
+
+    newDeposits_.clear();
+    newDepositPatch_.clear();
+    newDepositTime_.clear();
+    for (label d = step.nGivenDeposits(); d < step.deposits().size(); ++d)
+    {
+        newDeposits_.append(step.deposits()[d]);
+        newDepositPatch_.append(step.depositPatches()[d]);
+        newDepositTime_.append(step.depositTime(d));
+    }
 
     for (stepOutcome& o : outcomes_)
     {
@@ -756,7 +1036,7 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
             o.removed.append(local);
             mergedKeys_.append(step.key(i));
         }
-        else if (step.changed(i))
+        else if (step.changed(i) || handedOff_[i])
         {
             const sphere s(step.final(i));
             o.moved.append(local);
@@ -892,11 +1172,120 @@ void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 
 
 template<class CloudType>
+Foam::labelList
+Foam::CohesiveHardSphere<CloudType>::depositingPatches() const
+{
+    DynamicList<label> patches;
+    forAll(patchLaw_, patchi)
+    {
+        const label lawi = patchLaw_[patchi];
+        if (lawi >= 0 && wallLaws_[lawi].deposition())
+        {
+            patches.append(patchi);
+        }
+    }
+    return labelList(patches);
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::addDeposits(const scalar dt)
+{
+    if (Pstream::parRun())
+    {
+        List<sphere> spheres(newDeposits_);
+        labelList patches(newDepositPatch_);
+        scalarList times(newDepositTime_);
+        scalarList data(5*spheres.size());
+        forAll(spheres, d)
+        {
+            data[5*d] = spheres[d].m;
+            data[5*d + 1] = spheres[d].r;
+            for (direction c = 0; c < 3; ++c)
+            {
+                data[5*d + 2 + c] = spheres[d].x[c];
+            }
+        }
+        Pstream::scatter(data);
+        Pstream::scatter(patches);
+        Pstream::scatter(times);
+        newDeposits_.clear();
+        for (label k = 0; k < data.size(); k += 5)
+        {
+            newDeposits_.append
+            (
+                sphere
+                {
+                    data[k],
+                    data[k + 1],
+                    vector(data[k + 2], data[k + 3], data[k + 4]),
+                    Zero,
+                    Zero
+                }
+            );
+        }
+        newDepositPatch_ = patches;
+        newDepositTime_ = times;
+    }
+
+    const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
+    const scalar t0 = this->owner().db().time().value() - dt;
+    forAll(newDeposits_, d)
+    {
+        const sphere& s = newDeposits_[d];
+        const label patchi = newDepositPatch_[d];
+        deposits_.append(s);
+        depositPatch_.append(patchi);
+        ++patchDepositions_[patchi];
+        patchDepositedMass_[patchi] += s.m;
+        if (depositsFile_.valid())
+        {
+            depositsFile_()
+                << t0 + newDepositTime_[d] << tab << patches[patchi].name()
+                << tab << s.x.x() << tab << s.x.y() << tab << s.x.z() << tab
+                << 2*s.r << nl;
+        }
+    }
+    if (depositsFile_.valid() && newDeposits_.size())
+    {
+        depositsFile_().flush();
+    }
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::readDeposits()
+{
+    List<vector> x;
+    scalarList d;
+    scalarList m;
+    wordList patchNames;
+    this->getModelProperty("depositPositions", x);
+    this->getModelProperty("depositDiameters", d);
+    this->getModelProperty("depositMasses", m);
+    this->getModelProperty("depositPatches", patchNames);
+    this->getModelProperty("patchDepositions", patchDepositions_);
+    this->getModelProperty("patchDepositedMass", patchDepositedMass_);
+
+    const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
+    forAll(x, k)
+    {
+        deposits_.append(sphere{m[k], 0.5*d[k], x[k], Zero, Zero});
+        depositPatch_.append(patches.findPatchID(patchNames[k]));
+    }
+    patchDepositions_.resize(patches.size(), label(0));
+    patchDepositedMass_.resize(patches.size(), scalar(0));
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::checkBooks
 (
     const label nBefore,
     const scalar massBefore,
-    const label agglomerations
+    const label agglomerations,
+    const label depositions,
+    const scalar depositedMass
 )
 {
     const CloudType& cloud = this->owner();
@@ -912,10 +1301,11 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
     const scalar massAfter =
         (massBefore - sum(removedMass_)) + sum(injectedMass_);
 
+    // In flight and deposited: the mass of the step's start
     if
     (
-        nAfter == nBefore - agglomerations
-     && mag(massAfter - massBefore) <= 1e-12*massBefore
+        nAfter == nBefore - agglomerations - depositions
+     && mag(massAfter + depositedMass - massBefore) <= 1e-12*massBefore
     )
     {
         return;
@@ -943,9 +1333,11 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
         << ": the books of step " << time.timeIndex() << " (time "
         << time.timeName() << ") do not hold: " << nBefore
         << " parcels before, " << agglomerations << " agglomerations, "
-        << nAfter << " parcels after (expected " << nBefore - agglomerations
-        << "); mass " << massBefore << " kg before, " << massAfter
-        << " kg after.";
+        << depositions << " depositions, " << nAfter
+        << " parcels after (expected "
+        << nBefore - agglomerations - depositions << "); mass " << massBefore
+        << " kg before, " << massAfter << " kg after and " << depositedMass
+        << " kg deposited.";
     if (Pstream::master())
     {
         typedef HashTable<label, labelPair, labelPair::Hash<>> keyCount;
@@ -1025,16 +1417,26 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
     agglomerations_ += step.agglomerations;
     repeats_ += step.repeats;
     wallCollisions_ += step.wallCollisions;
+    wallCaptures_ += step.wallCaptures;
 
     const label nParcels = returnReduce(this->owner().size(), sumOp<label>());
 
     Info<< "    cohesiveHardSphere: " << step.collisions << " collisions ("
         << step.bounces << " bounces, " << step.agglomerations
         << " agglomerations, " << step.repeats << " repeats), "
-        << step.wallCollisions << " wall collisions; cumulative "
+        << step.wallCollisions << " wall collisions (" << step.wallCaptures
+        << " captured, " << step.wallRepeats << " repeats); cumulative "
         << collisions_ << " collisions, " << agglomerations_
-        << " agglomerations, " << wallCollisions_ << " wall collisions"
-        << endl;
+        << " agglomerations, " << wallCollisions_ << " wall collisions, "
+        << wallCaptures_ << " wall captures" << endl;
+
+    if (depositingPatches().size() || step.depositCollisions)
+    {
+        Info<< "    cohesiveHardSphere: " << step.depositions
+            << " depositions (" << step.depositedMass << " kg), "
+            << step.depositCollisions << " collisions with deposits; "
+            << deposits_.size() << " deposits" << endl;
+    }
 
     if (step.overlapping)
     {
@@ -1054,7 +1456,14 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         OFstream& os = file_.file();
         os  << this->owner().db().time().timeName() << tab
             << collisions_ << tab << bounces_ << tab << agglomerations_ << tab
-            << repeats_ << tab << wallCollisions_ << tab << nParcels << endl;
+            << repeats_ << tab << wallCollisions_ << tab << nParcels << tab
+            << wallCaptures_;
+        for (const label patchi : depositingPatches())
+        {
+            os  << tab << patchDepositions_[patchi] << tab
+                << patchDepositedMass_[patchi];
+        }
+        os  << endl;
     }
 
     if (this->writeTime())
@@ -1064,6 +1473,36 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         this->setModelProperty("agglomerations", agglomerations_);
         this->setModelProperty("repeats", repeats_);
         this->setModelProperty("wallCollisions", wallCollisions_);
+        this->setModelProperty("wallCaptures", wallCaptures_);
+        if (depositingPatches().size())
+        {
+            List<vector> x(deposits_.size());
+            scalarList d(deposits_.size());
+            scalarList m(deposits_.size());
+            wordList patchNames(deposits_.size());
+            const polyBoundaryMesh& patches =
+                this->owner().mesh().boundaryMesh();
+            forAll(deposits_, k)
+            {
+                x[k] = deposits_[k].x;
+                d[k] = 2*deposits_[k].r;
+                m[k] = deposits_[k].m;
+                patchNames[k] = patches[depositPatch_[k]].name();
+            }
+            this->setModelProperty("depositPositions", x);
+            this->setModelProperty("depositDiameters", d);
+            this->setModelProperty("depositMasses", m);
+            this->setModelProperty("depositPatches", patchNames);
+            this->setModelProperty("patchDepositions", patchDepositions_);
+            this->setModelProperty("patchDepositedMass", patchDepositedMass_);
+        }
+        if (deviates_.valid())
+        {
+            // The master drew them
+            label draws = deviates_->count();
+            Pstream::scatter(draws);
+            this->setModelProperty("roughnessDraws", draws);
+        }
     }
 }
 
@@ -1079,6 +1518,10 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     law_(this->coeffDict()),
+    wallLaws_(),
+    patchLaw_(),
+    handOff_(nullptr),
+    handedOff_(),
     mover_(owner),
     injector_(owner, mover_),
     periods_(owner.mesh()),
@@ -1098,7 +1541,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     cellStart_(),
     cellOrder_(),
     wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
-    step_(new stepCollisions(law_, *wallSource_)),
+    step_(),
     outcomes_(Pstream::nProcs()),
     mergedKeys_(),
     injectedKeys_(),
@@ -1108,6 +1551,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     agglomerations_(0),
     repeats_(0),
     wallCollisions_(0),
+    wallCaptures_(0),
     file_
     (
         owner.mesh(),
@@ -1125,8 +1569,15 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("agglomerations", agglomerations_);
     this->getModelProperty("repeats", repeats_);
     this->getModelProperty("wallCollisions", wallCollisions_);
+    this->getModelProperty("wallCaptures", wallCaptures_);
 
+    readWalls();
+    readDeposits();
     collectMeshWalls();
+    step_.reset
+    (
+        new stepCollisions(law_, *wallSource_, wallLaws_, deviates_.get())
+    );
 
     // Before the cloud reads its parcels: a restart's counter, read with
     // the cloud's uniform properties, or zero
@@ -1148,12 +1599,30 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
         (
             const char* column
           : {"collisions", "bounces", "agglomerations", "repeats",
-             "wallCollisions", "parcels"}
+             "wallCollisions", "parcels", "wallCaptures"}
         )
         {
             os  << tab << column;
         }
+        for (const label patchi : depositingPatches())
+        {
+            const word& name = owner.mesh().boundaryMesh()[patchi].name();
+            os  << tab << name << "Depositions" << tab
+                << name << "DepositedMass";
+        }
         os  << endl;
+
+        if (depositingPatches().size())
+        {
+            depositsFile_.reset
+            (
+                new OFstream(file_.file().name().path()/"deposits.dat")
+            );
+            depositsFile_()
+                << "# Deposits of cloud " << owner.name()
+                << " as they were fixed" << nl
+                << "# time\tpatch\tx\ty\tz\td" << nl;
+        }
     }
 }
 
@@ -1166,6 +1635,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(cm),
     law_(cm.law_),
+    handOff_(nullptr),
     mover_(const_cast<CloudType&>(cm.owner())),
     injector_(const_cast<CloudType&>(cm.owner()), mover_),
     periods_(cm.periods_),
@@ -1259,8 +1729,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     (
         label* count
       : {&counts.collisions, &counts.bounces, &counts.agglomerations,
-         &counts.repeats, &counts.wallCollisions, &counts.overlapping,
-         &counts.capped}
+         &counts.repeats, &counts.wallCollisions, &counts.wallCaptures,
+         &counts.wallRepeats, &counts.overlapping, &counts.capped}
     )
     {
         reduce(*count, sumOp<label>());
@@ -1268,7 +1738,19 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     reduce(counts.approachSpeed, sumOp<scalar>());
 
-    checkBooks(nBefore, massBefore, counts.agglomerations);
+    addDeposits(dt);
+    reduce(counts.depositions, sumOp<label>());
+    reduce(counts.depositCollisions, sumOp<label>());
+    reduce(counts.depositedMass, sumOp<scalar>());
+
+    checkBooks
+    (
+        nBefore,
+        massBefore,
+        counts.agglomerations,
+        counts.depositions,
+        counts.depositedMass
+    );
     writeCounts(counts);
     markParticleIds();
 

@@ -32,11 +32,21 @@ Description
     - particles that collided are moved by OpenFOAM's tracking to where
       their new paths end (ParcelMover); agglomerates replace their parents
       as new parcels (AgglomerateInjector);
-    - walls: a particle's surface, not its centre, touches a wall face
-      (smooth, restitution 1, no adhesion, as in the paper). A particle that
-      moves more than its radius towards a wall in one step reaches it with
-      its centre in the cloud's own tracking first, where the cloud's
-      patchInteractionModel acts (rebound with e = 1 matches).
+    - walls: a particle's surface, not its centre, touches a wall face, and
+      the wall law of its patch (cohesiveHardSphereWallLaw, from the walls
+      sub-dictionary and its per-patch overrides) decides the outcome;
+      without a walls dictionary the walls are smooth and elastic, as in
+      the paper. A particle that moves more than its radius towards a wall
+      in one step reaches it with its centre in the cloud's own tracking
+      first: patchInteractionModel cohesiveHardSphere hands that hit back
+      (CohesiveHardSphereWallInteraction), so that the same law acts at
+      the true contact; with a walls dictionary any other
+      patchInteractionModel is refused. (Without one, standardWallInteraction
+      rebound with e = 1 and mu = 0 is the smooth wall at the centre.)
+    - deposits: with deposition on, a captured particle is fixed where it
+      touched and leaves the cloud; deposits are kept on every processor
+      and in the output properties, met as immovable spheres and grown on,
+      listed in deposits.dat and counted per patch in collisions.dat.
 
     A decomposed run collides the whole cloud in one event sequence: every
     processor sends its particles, the wall faces near them and the
@@ -78,7 +88,18 @@ Usage
             agglomeration        on;
             cohesion             hamakerContact;
             hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
+            walls                                   // optional
+            {
+                e           0.9;
+                f           0.15;
+                cohesion    hamakerContact;
+                hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }
+                deposition  off;
+                roughness   0;
+                patches { lowerWall { e 0.5; } }    // optional
+            }
         }
+        patchInteractionModel cohesiveHardSphere;  // with walls
     }
     \endverbatim
 
@@ -94,6 +115,8 @@ SourceFiles
 #include "InteractionLists.H"
 #include "writeFile.H"
 #include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
+#include "CohesiveHardSphereWallInteraction.H"
 #include "stepCollisions.H"
 #include "periodicTranslations.H"
 #include "tetPositions.H"
@@ -125,6 +148,11 @@ private:
     // Private data types
 
         typedef stepCollisions::sphere sphere;
+
+        typedef CohesiveHardSphereWallInteraction
+        <
+            typename CloudType::kinematicCloudType
+        > wallInteraction;
 
         //- Wall faces near the step's spheres, by processor and cell
         class cellWallFaces;
@@ -179,6 +207,38 @@ private:
 
         //- The collision law
         const cohesiveHardSphereLaw law_;
+
+        //- The wall laws (none without a walls dictionary) and the law of
+        //  each patch (-1: smooth and elastic)
+        PtrList<cohesiveHardSphereWallLaw> wallLaws_;
+        labelList patchLaw_;
+
+        //- The patch interaction model that hands the tracking's wall hits
+        //  to this model (null when another is selected)
+        wallInteraction* handOff_;
+
+        //- Given spheres whose paths the tracking reflected at a wall
+        boolList handedOff_;
+
+        //- The rough walls' deviates (null without rough walls)
+        autoPtr<normalDeviates> deviates_;
+
+        //- Deposits, on every processor: spheres fixed to the walls (and
+        //  to each other), and the patch each grew on
+        DynamicList<sphere> deposits_;
+        DynamicList<label> depositPatch_;
+
+        //- The step's new deposits and when in the step they were fixed
+        DynamicList<sphere> newDeposits_;
+        DynamicList<label> newDepositPatch_;
+        DynamicList<scalar> newDepositTime_;
+
+        //- Cumulative depositions and deposited mass, by patch
+        labelList patchDepositions_;
+        scalarList patchDepositedMass_;
+
+        //- postProcessing/.../deposits.dat: time, patch, position, diameter
+        autoPtr<OFstream> depositsFile_;
 
         //- Moves collided parcels and new agglomerates
         ParcelMover<CloudType> mover_;
@@ -256,6 +316,7 @@ private:
         label agglomerations_;
         label repeats_;
         label wallCollisions_;
+        label wallCaptures_;
 
         //- postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat
         functionObjects::writeFile file_;
@@ -273,8 +334,23 @@ private:
         //- Stop on parcels of more than one particle
         void checkParcel(const parcelType& p) const;
 
+        //- The wall laws of the walls dictionary, and of each wall patch
+        void readWalls();
+
         //- The wall faces of the mesh
         void collectMeshWalls();
+
+        //- Undo the reflections of the tracking's wall hits (keys, step
+        //  fractions, planes) in the step's spheres, so that their straight
+        //  paths are the unobstructed ones
+        void unMirror
+        (
+            const UList<labelPair>& keys,
+            const UList<scalar>& fractions,
+            const UList<point>& points,
+            const UList<vector>& normals,
+            const scalar dt
+        );
 
         //- Build il_ for at least this range, and the wall lists from it
         void buildInteractionLists(const scalar range);
@@ -329,6 +405,15 @@ private:
         //  injected and removed; the occupancy mended (phase: apply)
         void apply(const stepOutcome& outcome);
 
+        //- Add the step's new deposits on every processor, and list them
+        void addDeposits(const scalar dt);
+
+        //- Deposits of the run this one continues
+        void readDeposits();
+
+        //- Wall patches whose law deposits
+        labelList depositingPatches() const;
+
         //- Stop when the step's parcel and mass books do not hold: the
         //  parcels after against those before less the agglomerations,
         //  the mass after (before, less the parcels removed, plus those
@@ -337,7 +422,9 @@ private:
         (
             const label nBefore,
             const scalar massBefore,
-            const label agglomerations
+            const label agglomerations,
+            const label depositions,
+            const scalar depositedMass
         );
 
         //- Write the counters: file, log, output properties

@@ -36,8 +36,16 @@ Description
 
     Walls are planes of wall faces: a sphere hits a wall face when its
     surface (not its centre) reaches the face's plane at a point within the
-    face polygon, widened by the sphere's radius; it rebounds smoothly with
-    restitution 1, keeping its spin (Kosinski & Hoffmann, Section 7).
+    face polygon, widened by the sphere's radius. The face's wall law
+    (cohesiveHardSphereWallLaw) decides the outcome; a face without one
+    rebounds the sphere smoothly with restitution 1, keeping its spin
+    (Kosinski & Hoffmann, Section 7).
+
+    Deposits are immovable spheres: given ones (fixed in earlier steps) and
+    those a wall law with deposition on fixes where they touched, at rest.
+    A sphere meets a deposit as an immovable body (the pair law's
+    collideFixed) and is fixed onto it when captured, a deposit of the same
+    patch; deposits never move.
 
     Each sphere carries a key unique over all processors (origProc,
     origId); an agglomerate has the smallest key of its parents, and
@@ -64,6 +72,8 @@ SourceFiles
 #define stepCollisions_H
 
 #include "cohesiveHardSphereLaw.H"
+#include "cohesiveHardSphereWallLaw.H"
+#include "PtrList.H"
 #include "sweptBoxGrid.H"
 #include "DynamicList.H"
 #include "pointField.H"
@@ -104,6 +114,12 @@ public:
             vector normal;
 
             pointField points;
+
+            //- Index of the face's wall law; -1: smooth and elastic
+            label law;
+
+            //- Index of the face's patch
+            label patch;
         };
 
         //- Walls a sphere may touch: supplied by the cloud (or a test)
@@ -128,6 +144,19 @@ public:
             label agglomerations = 0;
             label repeats = 0;
             label wallCollisions = 0;
+
+            //- Wall collisions that the wall law captured
+            label wallCaptures = 0;
+
+            //- Immediate re-collisions with walls
+            label wallRepeats = 0;
+
+            //- Collisions with deposits
+            label depositCollisions = 0;
+
+            //- Spheres fixed as deposits, and their mass [kg]
+            label depositions = 0;
+            scalar depositedMass = 0;
 
             //- Collisions of pairs that overlapped when found
             label overlapping = 0;
@@ -181,8 +210,9 @@ private:
         {
             scalar time;
             label a;
-            label b;                // -1 for a wall
+            label b;                // -1 for a wall or a deposit
             label wall;
+            label fixed;            // the deposit, or -1
             vector shift;
             label versionA;
             label versionB;
@@ -192,7 +222,9 @@ private:
             {
                 if (time != other.time) return time > other.time;
                 if (a != other.a) return a > other.a;
-                return b > other.b;
+                if (b != other.b) return b > other.b;
+                if (wall != other.wall) return wall > other.wall;
+                return fixed > other.fixed;
             }
         };
 
@@ -202,6 +234,13 @@ private:
         const cohesiveHardSphereLaw& law_;
 
         const wallSource& source_;
+
+        //- The wall laws the wall faces refer to
+        const PtrList<cohesiveHardSphereWallLaw>& wallLaws_;
+
+        //- The rough walls' deviates, drawn in the event order (null
+        //  without rough walls)
+        normalDeviates* deviates_;
 
         //- Step length [s]
         scalar deltaT_;
@@ -243,8 +282,24 @@ private:
         DynamicList<label> lastPartner_;
         DynamicList<scalar> lastTime_;
 
-        //- Items of the grid: the given spheres, their images, then the
-        //  spheres whose paths changed
+        //- The last wall face and time of each sphere's wall collision (no
+        //  re-collision with the wall's plane that the law left it on)
+        DynamicList<label> lastWall_;
+        DynamicList<scalar> lastWallTime_;
+
+        //- Deposits: the given ones, then those of the step; their patches,
+        //  and when in the step the new ones were fixed
+        DynamicList<sphere> fixed_;
+        DynamicList<label> fixedPatch_;
+        DynamicList<scalar> fixedTime_;
+        label nFixedStart_;
+
+        //- Spheres fixed as deposits in the step
+        DynamicList<bool> deposited_;
+
+        //- Items of the grid: the given spheres, their images, the given
+        //  deposits (index -1 - deposit), then the spheres whose paths
+        //  changed and the new deposits
         DynamicList<image> items_;
 
         //- Shifts of the images of the given spheres that have images
@@ -306,6 +361,21 @@ private:
         //- Queue the next wall contact of sphere i with wall w, from t
         void queueWall(const label i, const label w, const scalar t);
 
+        //- Queue the contact of sphere i with deposit d seen at
+        //  x_d + shift, from t
+        void queueFixed
+        (
+            const label i,
+            const label d,
+            const vector& shift,
+            const scalar t
+        );
+
+        //- Fix sphere a where it is at t, a deposit of the patch
+        void deposit(const label a, const scalar t, const label patch);
+
+        void collideFixed(const event& ev);
+
         void collidePair(const event& ev);
 
         void collideWall(const event& ev);
@@ -315,12 +385,14 @@ public:
 
     // Constructors
 
-        //- Construct for a law and the walls; run() takes the spheres of
-        //  each step (the lists are kept for their storage)
+        //- Construct for a law, the walls and their laws; run() takes the
+        //  spheres of each step (the lists are kept for their storage)
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
-            const wallSource& source
+            const wallSource& source,
+            const PtrList<cohesiveHardSphereWallLaw>& wallLaws,
+            normalDeviates* deviates
         );
 
 
@@ -390,7 +462,9 @@ public:
             const scalar deltaT,
             DynamicList<sphere>& start,
             DynamicList<labelPair>& keys,
-            const UList<image>& images
+            const UList<image>& images,
+            const UList<sphere>& deposits = UList<sphere>(),
+            const labelUList& depositPatches = labelUList()
         );
 
         //- Log the following steps in log (nullptr, the default: none);
@@ -409,10 +483,32 @@ public:
         //- Sphere i at the end of the step (position in its frame)
         sphere final(const label i) const;
 
-        //- Whether sphere i exists at the end of the step
+        //- Whether sphere i exists at the end of the step, in flight
         bool alive(const label i) const
         {
-            return successor_[i] < 0;
+            return successor_[i] < 0 && !deposited_[i];
+        }
+
+        //- The deposits, the given ones first; their patches and when in
+        //  the step the new ones were fixed (from index nGivenDeposits())
+        const DynamicList<sphere>& deposits() const
+        {
+            return fixed_;
+        }
+
+        const DynamicList<label>& depositPatches() const
+        {
+            return fixedPatch_;
+        }
+
+        scalar depositTime(const label d) const
+        {
+            return fixedTime_[d - nFixedStart_];
+        }
+
+        label nGivenDeposits() const
+        {
+            return nFixedStart_;
         }
 
         //- Whether sphere i collided in the step

@@ -149,6 +149,9 @@ stepCollisions::wallFace readWall(const dictionary& dict)
             << exit(FatalIOError);
     }
     w.normal /= mag(w.normal);
+    // The paper's smooth elastic wall
+    w.law = -1;
+    w.patch = -1;
     return w;
 }
 
@@ -226,7 +229,8 @@ int main(int argc, char *argv[])
 
     const label nGiven = spheres.size();
     const allWalls source(walls);
-    stepCollisions step(law, source);
+    const PtrList<cohesiveHardSphereWallLaw> noWallLaws;
+    stepCollisions step(law, source, noWallLaws, nullptr);
     stepCollisions::stepLog log;
     step.logTo(&log);
     step.run(deltaT, spheres, keys, images);
