@@ -643,7 +643,7 @@ def _timed_restart(directory, start, steps, dt, debug=False):
     return cost, peak, log
 
 
-def part_speed(out, quick):
+def part_speed(out, quick, only=None):
     """The model's own cost: cohesiveHardSphere against collisionModel none
     from the same start, in runs interleaved none/hard/hard/none/..., the
     fastest of each reported (this machine scatters by 20-30% from run to
@@ -652,10 +652,13 @@ def part_speed(out, quick):
     frozen Poiseuille flow, particles with the fluid's velocity) at 2000,
     20000 and 200000 particles, at the tutorial's step (about 9 diameters at
     the centreline) and at ten times it; the gas at 20000. The start is
-    written once by a few steps of none (the injection is not timed)."""
+    written once by a few steps of none (the injection is not timed).
+    ``only``: the scenes to run, as "scene:N:factor" strings."""
     rows = []
     sizes = (2000, 20000) if quick else (2000, 20000, 200000)
     scenes = [("channel", n, f) for n in sizes for f in (1, 10)] + [("gas", 20000, 1)]
+    if only:
+        scenes = [sc for sc in scenes if "%s:%d:%d" % sc in only]
     starts = {}
     for scene, n, factor in scenes:
         base = os.path.join(out, "cases", "speed", "%s_%d_x%d" % (scene, n, factor))
@@ -1281,6 +1284,9 @@ def parse_args(argv=None):
     p.add_argument("--resolutions", default=FULL_RESOLUTIONS,
                    help="collisionResolutionSteps of the soft sphere in the table; "
                    "with --quick the default is " + QUICK_RESOLUTIONS)
+    p.add_argument("--speed-scenes", default=None, metavar="LIST",
+                   help="the speed part's scenes to run, comma-separated scene:N:factor "
+                   "(for example channel:20000:1,gas:20000:1); default all")
     p.add_argument("--soft-budget", type=float, default=180.0, metavar="S",
                    help="skip a soft-sphere table run estimated to take longer")
     return p.parse_args(argv)
@@ -1314,7 +1320,7 @@ def main(argv=None):
     if a.part in ("all", "scaling"):
         part_scaling(a.out, a.quick)
     if a.part in ("all", "speed"):
-        part_speed(a.out, a.quick)
+        part_speed(a.out, a.quick, a.speed_scenes.split(",") if a.speed_scenes else None)
     return 0
 
 
