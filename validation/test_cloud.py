@@ -447,3 +447,26 @@ def test_dpmfoam_runs_the_model(tmp_path):
     assert "Selecting collision model cohesiveHardSphere" in proc.stdout
     dat = counters(str(case))
     assert len(dat) == 50 and np.all(dat[:, 6] == 24750 - dat[:, 3])
+
+
+@pytest.mark.parametrize("dims", [2, 3])
+def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims):
+    """The model reads the parcels' positions from its own per-face table of
+    the tet decomposition (tetPositions), not particle::position(): with the
+    debug switch at 2 every gathered position is compared with OpenFOAM's,
+    bit for bit, and a difference stops the run. A dense gas between walls,
+    moving about a diameter a step, so that the parcels sit in every kind of
+    tet of the cells they cross (owner and neighbour sides of the faces)."""
+    gas = hdg.make_case(str(tmp_path / "gas"), n=300 if dims == 2 else 200, phi=0.2,
+                        u_scale=0.5, seed=4, delta_t=2e-5, end_time=2e-4,
+                        write_interval=10, walls=True, dims=dims,
+                        coeffs=copy.deepcopy(cc.PAPER_COEFFS))
+    control = os.path.join(gas["directory"], "system", "controlDict")
+    with open(control, "a") as fh:
+        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n")
+    hdg.run_case(gas["directory"])
+    log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
+    assert "tetPositions gives" not in log
+    # the check ran: the debug switch's phase lines, one a step
+    assert log.count("cohesiveHardSphere: ms gather") == 10
+    assert pc.read_collisions(gas["directory"])["collisions"][-1] > 50
