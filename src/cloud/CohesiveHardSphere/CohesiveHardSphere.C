@@ -54,13 +54,16 @@ public:
 
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::stepInput::clear()
+void Foam::CohesiveHardSphere<CloudType>::stepInput::clear
+(
+    const label nSpheres
+)
 {
-    spheres.clear();
-    keys.clear();
-    xEnd.clear();
-    procOf.clear();
-    cellOf.clear();
+    clearWithRoom(spheres, nSpheres);
+    clearWithRoom(keys, nSpheres);
+    clearWithRoom(xEnd, nSpheres);
+    clearWithRoom(procOf, nSpheres);
+    clearWithRoom(cellOf, nSpheres);
     images.clear();
 }
 
@@ -708,15 +711,15 @@ void Foam::CohesiveHardSphere<CloudType>::undoInjectionMove(const scalar dt)
 
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::gather()
+void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
 {
     CloudType& cloud = this->owner();
     const scalar dt = cloud.solution().trackTime();
     const label proci = Pstream::myProcNo();
 
-    parcels_.clear();
-    keysBefore_.clear();
-    input_.clear();
+    clearWithRoom(parcels_, cloud.size());
+    clearWithRoom(keysBefore_, cloud.size());
+    input_.clear(nSpheres);
 
     for (parcelType& p : cloud)
     {
@@ -862,7 +865,10 @@ void Foam::CohesiveHardSphere<CloudType>::referParticles()
 
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
+void Foam::CohesiveHardSphere<CloudType>::gatherSpheres
+(
+    const label nSpheres
+)
 {
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
     {
@@ -890,7 +896,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherSpheres()
     }
 
     const label nProcs = Pstream::nProcs();
-    input_.clear();
+    input_.clear(nSpheres);
     input_.offsets.setSize(nProcs + 1);
 
     // A referred particle is one that some processor exported, seen either
@@ -1060,6 +1066,8 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
             out.toCentre.append(s.x - (input_.xEnd[o.index] + o.shift));
         }
     }
+
+    step.recycle(input_.spheres, input_.keys);
 
     return step.stepCounts();
 }
@@ -1659,11 +1667,11 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     phaseTimer timer(debug);
 
     undoInjectionMove(dt);
-    gather();
 
-    // The books before the step, from the spheres just gathered (each
-    // parcel is one particle of the parcel's mass)
-    const label nBefore = returnReduce(parcels_.size(), sumOp<label>());
+    // The books before the step, from the spheres gathered (each parcel is
+    // one particle of the parcel's mass)
+    const label nBefore = returnReduce(cloud.size(), sumOp<label>());
+    gather(Pstream::master() ? nBefore : cloud.size());
     const scalar massBefore = returnReduce
     (
         compensatedSum(input_.spheres, [](const sphere& s) { return s.m; }),
@@ -1700,7 +1708,7 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     else if (Pstream::parRun())
     {
         referParticles();
-        gatherSpheres();
+        gatherSpheres(nBefore);
         timer.lap("refer");
         if (Pstream::master())
         {

@@ -118,6 +118,7 @@ SourceFiles
 #include "cohesiveHardSphereWallLaw.H"
 #include "CohesiveHardSphereWallInteraction.H"
 #include "stepCollisions.H"
+#include "clearWithRoom.H"
 #include "periodicTranslations.H"
 #include "tetPositions.H"
 #include "AgglomerateInjector.H"
@@ -177,7 +178,8 @@ private:
             //- Index of the first sphere of each processor, and the total
             labelList offsets;
 
-            void clear();
+            //- Empty, with room for nSpheres
+            void clear(const label nSpheres);
         };
 
         //- What the step does to one processor's particles
@@ -380,8 +382,9 @@ private:
         void markParticleIds();
 
         //- This processor's particles as spheres at the start of their
-        //  paths (phase: gather)
-        void gather();
+        //  paths (phase: gather), in lists with room for nSpheres (the
+        //  master's take every processor's)
+        void gather(const label nSpheres);
 
         //- Undecomposed: the periodic images, from the lists alone
         void referImages();
@@ -390,12 +393,13 @@ private:
         //  processor, to be made images of on the master
         void referParticles();
 
-        //- Decomposed: every processor's spheres on the master, and the
-        //  images from what each was referred
-        void gatherSpheres();
+        //- Decomposed: every processor's spheres (nSpheres in all) on the
+        //  master, and the images from what each was referred
+        void gatherSpheres(const label nSpheres);
 
         //- Run the step on input_ and sort what it does by processor
-        //  (phase: events)
+        //  (phase: events); the scheduler's sphere and key storage then
+        //  returns to input_
         stepCollisions::counts runStep(const scalar dt);
 
         //- Decomposed: each processor's outcome from the master

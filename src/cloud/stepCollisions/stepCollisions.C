@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "stepCollisions.H"
+#include "clearWithRoom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -25,8 +26,8 @@ Foam::stepCollisions::stepCollisions
     deltaT_(0),
     nStart_(0),
     gridU_(Zero),
-    log_(nullptr),
-    nFixedStart_(0)
+    nFixedStart_(0),
+    log_(nullptr)
 {}
 
 
@@ -80,7 +81,12 @@ void Foam::stepCollisions::resolve(label& i, vector& shift) const
 {
     while (successor_[i] >= 0)
     {
-        shift += successorShift_[i];
+        // An agglomerate is in its first parent's frame
+        const label k = successor_[i] - nStart_;
+        if (parents_[k].second() == i)
+        {
+            shift -= parentShift_[k];
+        }
         i = successor_[i];
     }
 }
@@ -141,11 +147,12 @@ void Foam::stepCollisions::neighboursOf
         }
         else
         {
-            const labelPair& parents = parents_[j.index];
+            const label k = j.index - nStart_;
+            const labelPair& parents = parents_[k];
             pending.append(image{parents.first(), j.shift});
             pending.append
             (
-                image{parents.second(), j.shift - parentShift_[j.index]}
+                image{parents.second(), j.shift - parentShift_[k]}
             );
         }
     }
@@ -158,7 +165,8 @@ void Foam::stepCollisions::neighboursOf
 
         for (const label p : found)
         {
-            image nbr{items_[p].index, items_[p].shift - s};
+            const image it(item(p));
+            image nbr{it.index, it.shift - s};
             if (nbr.index < 0)
             {
                 // A deposit (index -1 - d)
@@ -325,7 +333,7 @@ void Foam::stepCollisions::deposit
     grid_.overlapping(box, found);
     for (const label p : found)
     {
-        image nbr(items_[p]);
+        image nbr(item(p));
         if (nbr.index < 0)
         {
             continue;
@@ -420,7 +428,6 @@ void Foam::stepCollisions::collidePair(const event& ev)
         version_.append(1);
         nCollided_.append(nCollided);
         successor_.append(-1);
-        successorShift_.append(Zero);
         parents_.append(labelPair(a, b));
         parentShift_.append(ev.shift);
         host_.append(host);
@@ -433,9 +440,7 @@ void Foam::stepCollisions::collidePair(const event& ev)
         pathItem_.append(-1);
 
         successor_[a] = k;
-        successorShift_[a] = Zero;
         successor_[b] = k;
-        successorShift_[b] = -ev.shift;
         ++version_[a];
         ++version_[b];
 
@@ -596,21 +601,22 @@ void Foam::stepCollisions::run
 
     spheres_.swap(start);
     key_.swap(keys);
-    host_.clear();
+    clearWithRoom(host_, n);
     host_.setSize(n);
     forAll(host_, i)
     {
         host_[i] = i;
     }
-    tLast_.clear();
+    for (DynamicList<scalar>* l : {&tLast_, &lastTime_, &lastWallTime_})
+    {
+        clearWithRoom(*l, n);
+    }
     tLast_.setSize(n, scalar(0));
-    lastTime_.clear();
     lastTime_.setSize(n, scalar(-1));
-    lastWallTime_.clear();
     lastWallTime_.setSize(n, scalar(-1));
     for (DynamicList<label>* l : {&version_, &nCollided_})
     {
-        l->clear();
+        clearWithRoom(*l, n);
         l->setSize(n, label(0));
     }
     for
@@ -619,17 +625,12 @@ void Foam::stepCollisions::run
       : {&successor_, &lastPartner_, &lastWall_, &pathItem_}
     )
     {
-        l->clear();
+        clearWithRoom(*l, n);
         l->setSize(n, label(-1));
     }
-    for (DynamicList<vector>* l : {&successorShift_, &parentShift_})
-    {
-        l->clear();
-        l->setSize(n, Zero);
-    }
     parents_.clear();
-    parents_.setSize(n, labelPair(-1, -1));
-    deposited_.clear();
+    parentShift_.clear();
+    clearWithRoom(deposited_, n);
     deposited_.setSize(n, false);
     fixed_ = deposits;
     fixedPatch_ = depositPatches;
@@ -645,12 +646,14 @@ void Foam::stepCollisions::run
     gridU_ /= max(n, label(1));
 
     // The grid's items: the given spheres, then their images
-    items_.clear();
-    startBoxes_.clear();
+    const label nItems = n + images.size() + fixed_.size();
+    clearWithRoom(items_, nItems - n);
+    // The grid's boxes of the last step are this step's storage
+    grid_.release(startBoxes_);
+    clearWithRoom(startBoxes_, nItems);
     imageShifts_.clear();
     forAll(spheres_, i)
     {
-        items_.append(image{i, Zero});
         startBoxes_.append(pathBox(i, 0));
     }
     for (const image& im : images)
@@ -675,8 +678,8 @@ void Foam::stepCollisions::run
     (
         [this](const label p, const label q)
         {
-            const image& a = items_[p];
-            const image& b = items_[q];
+            const image a(item(p));
+            const image b(item(q));
             if (b.index < 0)
             {
                 // A deposit (the last items), met by a sphere or an image
@@ -738,6 +741,21 @@ void Foam::stepCollisions::run
 }
 
 
+void Foam::stepCollisions::recycle
+(
+    DynamicList<sphere>& spheres,
+    DynamicList<labelPair>& keys
+)
+{
+    spheres.clearStorage();
+    spheres.swap(spheres_);
+    spheres.clear();
+    keys.clearStorage();
+    keys.swap(key_);
+    keys.clear();
+}
+
+
 Foam::stepCollisions::image Foam::stepCollisions::origin(const label i) const
 {
     image best{i, Zero};
@@ -755,11 +773,12 @@ Foam::stepCollisions::image Foam::stepCollisions::origin(const label i) const
         }
         else
         {
-            const labelPair& parents = parents_[s.index];
+            const label k = s.index - nStart_;
+            const labelPair& parents = parents_[k];
             pending.append(image{parents.first(), s.shift});
             pending.append
             (
-                image{parents.second(), s.shift + parentShift_[s.index]}
+                image{parents.second(), s.shift + parentShift_[k]}
             );
         }
     }

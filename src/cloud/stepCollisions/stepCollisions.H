@@ -260,15 +260,13 @@ private:
         DynamicList<label> version_;
         DynamicList<label> nCollided_;
 
-        //- Agglomerate that replaced a sphere (-1: alive), and where it is
-        //  seen from the sphere's frame: x_successor + successorShift
+        //- Agglomerate that replaced a sphere (-1: alive); it is in the
+        //  frame of its first parent
         DynamicList<label> successor_;
-        DynamicList<vector> successorShift_;
 
-        //- Parents of spheres made in the step (-1 for given ones)
+        //- Parents of the spheres made in the step (sphere nStart_ + k at
+        //  k), and the shift of the second parent in the first's frame
         DynamicList<labelPair> parents_;
-
-        //- Shift of the second parent in the first parent's frame
         DynamicList<vector> parentShift_;
 
         //- The given sphere whose frame and walls a sphere uses
@@ -297,9 +295,10 @@ private:
         //- Spheres fixed as deposits in the step
         DynamicList<bool> deposited_;
 
-        //- Items of the grid: the given spheres, their images, the given
-        //  deposits (index -1 - deposit), then the spheres whose paths
-        //  changed and the new deposits
+        //- Items of the grid: the given spheres (implicit: item i is sphere
+        //  i), then in items_ their images, the given deposits (index
+        //  -1 - deposit), the spheres whose paths changed and the new
+        //  deposits
         DynamicList<image> items_;
 
         //- Shifts of the images of the given spheres that have images
@@ -327,6 +326,12 @@ private:
         point positionAt(const label i, const scalar t) const
         {
             return spheres_[i].x + spheres_[i].U*(t - tLast_[i]);
+        }
+
+        //- Item p of the grid
+        image item(const label p) const
+        {
+            return p < nStart_ ? image{p, Zero} : items_[p - nStart_];
         }
 
         //- Follow successors to the live sphere, adding their shifts
@@ -465,6 +470,15 @@ public:
             const UList<image>& images,
             const UList<sphere>& deposits = UList<sphere>(),
             const labelUList& depositPatches = labelUList()
+        );
+
+        //- Give the storage of the step's spheres and keys to the next
+        //  step's (emptied, their own freed), so that one buffer of each
+        //  serves every step; the step's results are then gone
+        void recycle
+        (
+            DynamicList<sphere>& spheres,
+            DynamicList<labelPair>& keys
         );
 
         //- Log the following steps in log (nullptr, the default: none);

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "sweptBoxGrid.H"
+#include "clearWithRoom.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -62,7 +63,7 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
 {
     boxes_.swap(given);
     const UList<boundBox>& boxes = boxes_;
-    stamp_.clear();
+    clearWithRoom(stamp_, boxes.size());
     stamp_.setSize(boxes.size(), label(-1));
     added_.clear();
     origin_ = Zero;
@@ -139,6 +140,8 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
         binStart_[b] += binStart_[b - 1];
     }
 
+    clearWithRoom(binItems_, binStart_[nBins]);
+    clearWithRoom(binBoxes_, binStart_[nBins]);
     binItems_.setSize(binStart_[nBins]);
     binBoxes_.setSize(binStart_[nBins]);
     forAll(boxes, p)
@@ -154,6 +157,14 @@ void Foam::sweptBoxGrid::reset(DynamicList<boundBox>& given)
             }
         );
     }
+}
+
+
+void Foam::sweptBoxGrid::release(DynamicList<boundBox>& storage)
+{
+    storage.clearStorage();
+    storage.swap(boxes_);
+    storage.clear();
 }
 
 

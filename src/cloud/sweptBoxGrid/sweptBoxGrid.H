@@ -120,6 +120,11 @@ public:
         //  storage in exchange for its own (boxes is then undefined)
         void reset(DynamicList<boundBox>& boxes);
 
+        //- Give the items' boxes' storage to storage (emptied, its own
+        //  freed), for the boxes of the next reset, which must come before
+        //  any other use
+        void release(DynamicList<boundBox>& storage);
+
         //- Add an item with this box, in place of an item added before
         //  (none if replaced < 0); returns its index
         label add(const boundBox& box, const label replaced = -1);
