@@ -39,6 +39,14 @@ case ":${LD_LIBRARY_PATH:-}:" in
 esac
 export PATH LD_LIBRARY_PATH
 
+# The project's Python package (scripts/cohesivehs), for the commands that do
+# not live beside it (the channel tutorial's caseSetup.py)
+case ":${PYTHONPATH:-}:" in
+    *":$_chsTop/scripts:"*) ;;
+    *) PYTHONPATH=$_chsTop/scripts${PYTHONPATH:+:$PYTHONPATH} ;;
+esac
+export PYTHONPATH
+
 # mpirun refuses root unless told; CI and the set-up run as root.
 if [ "$(id -u)" -eq 0 ]; then
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1

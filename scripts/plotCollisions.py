@@ -17,102 +17,19 @@ numbers.
 
     python3 scripts/plotCollisions.py [CASE] [-o collisions.png]
 
-CASE defaults to the channel tutorial's particle case. Importable:
-read_collisions(case) returns the arrays.
+CASE defaults to the channel tutorial's particle case. The counters are
+read by cohesivehs.readers.read_collisions.
 """
 
 import argparse
 import os
 import sys
 
-import numpy as np
+from cohesivehs import TOP
+from cohesivehs.readers import CollisionsError, read_collisions
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_CASE = os.path.join(os.path.dirname(HERE), "tutorials", "channelAgglomeration",
-                            "particles")
-COLUMNS = ("Time", "collisions", "bounces", "agglomerations", "repeats",
-           "wallCollisions", "parcels")
+DEFAULT_CASE = os.path.join(TOP, "tutorials", "channelAgglomeration", "particles")
 PAPER_FRACTION = 0.25
-
-__all__ = ["read_collisions", "CollisionsError", "COLUMNS"]
-
-
-class CollisionsError(RuntimeError):
-    """A case without counters, or counters that cannot be read."""
-
-
-def _read_one(path):
-    """The columns of one collisions.dat as a dict of arrays (possibly empty)."""
-    names = None
-    rows = []
-    with open(path) as fh:
-        for line in fh:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith("#"):
-                words = s.lstrip("#").split()
-                if words and words[0] == "Time":
-                    names = words
-                continue
-            try:
-                rows.append([float(w) for w in s.split()])
-            except ValueError:
-                raise CollisionsError("%s: cannot read the line %r" % (path, s))
-    names = names or list(COLUMNS)
-    missing = [c for c in COLUMNS if c not in names]
-    if missing:
-        raise CollisionsError("%s: no column(s) %s in the header" % (path, ", ".join(missing)))
-    if rows and any(len(r) != len(names) for r in rows):
-        raise CollisionsError("%s: rows of %d values for %d columns"
-                              % (path, len(rows[0]), len(names)))
-    data = np.array(rows, dtype=float).reshape(-1, len(names))
-    return {c: data[:, names.index(c)] for c in COLUMNS}
-
-
-def read_collisions(case, cloud="kinematicCloud"):
-    """The counters of ``case`` in time order, over all start-time folders.
-
-    Returns a dict of float arrays keyed by the column names (``Time``,
-    ``collisions``, ``bounces``, ``agglomerations``, ``repeats``,
-    ``wallCollisions``, ``parcels``), plus ``time`` (= ``Time``) and
-    ``fraction`` (agglomerations/collisions, NaN where there are none yet)
-    and ``folders`` (the start-time folders read). Raises CollisionsError
-    when the case has no collisions.dat.
-    """
-    if not os.path.isdir(case):
-        raise CollisionsError("no such case directory: %s" % case)
-    base = os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere")
-    folders = []
-    if os.path.isdir(base):
-        for name in os.listdir(base):
-            try:
-                t = float(name)
-            except ValueError:
-                continue
-            if os.path.isfile(os.path.join(base, name, "collisions.dat")):
-                folders.append((t, name))
-    if not folders:
-        raise CollisionsError(
-            "%s has no postProcessing/%s/cohesiveHardSphere/<startTime>/collisions.dat: "
-            "run the case first (with collisionModel cohesiveHardSphere)" % (case, cloud))
-    folders.sort()
-    parts = []
-    for t, name in folders:
-        part = _read_one(os.path.join(base, name, "collisions.dat"))
-        # A restart at t replaces whatever the earlier folders hold after t.
-        parts = [{c: p[c][p["Time"] <= t] for c in COLUMNS} for p in parts]
-        parts.append(part)
-    out = {c: np.concatenate([p[c] for p in parts]) for c in COLUMNS}
-    if len(out["Time"]) == 0:
-        raise CollisionsError("%s: the collisions.dat files hold no rows yet" % base)
-    out["time"] = out["Time"]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        out["fraction"] = np.where(out["collisions"] > 0,
-                                   out["agglomerations"] / np.maximum(out["collisions"], 1),
-                                   np.nan)
-    out["folders"] = [name for t, name in folders]
-    return out
 
 
 def summary(c):

@@ -29,11 +29,10 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import foam_lagrangian as fl  # noqa: E402
+from cohesivehs import TOP
+from cohesivehs import readers
 
-TUTORIAL = os.path.join(os.path.dirname(HERE), "tutorials", "twoParticleCollision")
+TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
 
 
 class Fig4Error(RuntimeError):
@@ -71,8 +70,8 @@ def load_case(case, cloud):
     if not os.path.isdir(case):
         raise Fig4Error("no such case directory: %s" % case)
     try:
-        times = fl.cloud_times(case, cloud)
-    except fl.FoamFileError as err:
+        times = readers.cloud_times(case, cloud)
+    except readers.FoamFileError as err:
         raise Fig4Error(str(err))
     if not times:
         raise Fig4Error(
@@ -80,8 +79,8 @@ def load_case(case, cloud):
             "(its Allrun)" % (cloud, case)
         )
     try:
-        return [fl.read_cloud(case, t, cloud) for t in times]
-    except fl.FoamFileError as err:
+        return [readers.read_cloud(case, t, cloud) for t in times]
+    except readers.FoamFileError as err:
         raise Fig4Error(str(err))
 
 
@@ -131,8 +130,8 @@ def angles(snap, snaps, tc):
     first = snaps[0]
     key0 = {(p, i): k for k, (p, i) in
             enumerate(zip(first["origProc"], first["origId"]))}
-    omega0_all = fl.angular_velocity(first)[:, 2]
-    omega = fl.angular_velocity(snap)[:, 2]
+    omega0_all = readers.angular_velocity(first)[:, 2]
+    omega = readers.angular_velocity(snap)[:, 2]
     t = snap["time"]
     out = np.zeros(snap["n"])
     for k, ident in enumerate(zip(snap["origProc"], snap["origId"])):
@@ -173,7 +172,7 @@ def draw(args, cases):
             ax = axes[row][col]
             s = chosen[row]
             theta = angles(s, snaps, tc)
-            omega = fl.angular_velocity(s)[:, 2] if s["n"] else []
+            omega = readers.angular_velocity(s)[:, 2] if s["n"] else []
             for k in range(s["n"]):
                 x, y = s["positions"][k, :2] * um
                 rad = 0.5 * s["d"][k] * um

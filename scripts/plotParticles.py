@@ -2,7 +2,7 @@
 """Draw the paper's Fig. 6: a snapshot of primary particles and agglomerates.
 
 Reads the cloud at one time of a case (the Lagrangian ``positions`` and
-``d`` files, through scripts/foam_lagrangian.py; ASCII, written with
+``d`` files, through cohesivehs.readers.snapshot; ASCII, written with
 ``writeLagrangianPositions 1``) and draws the particles in a window of the
 x-y plane as circles of their true diameter (data units, equal aspect):
 primary particles (d = the primary diameter, by default the smallest in the
@@ -18,140 +18,25 @@ patches) is given.
 
 CASE defaults to the channel tutorial's particle case, the time to the
 latest with cloud data, the window to 2 mm x 1 mm around the middle of the
-mesh. Importable: snapshot(case, time, centre, size) returns the arrays.
+mesh.
 """
 
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import foam_lagrangian as fl  # noqa: E402
+from cohesivehs import TOP
+from cohesivehs.readers import DEFAULT_SIZE, ParticlesError, snapshot
 
-DEFAULT_CASE = os.path.join(os.path.dirname(HERE), "tutorials", "channelAgglomeration",
-                            "particles")
-DEFAULT_SIZE = (2e-3, 1e-3)
+DEFAULT_CASE = os.path.join(TOP, "tutorials", "channelAgglomeration", "particles")
 # Colours of the classes: primaries, then agglomerates of 2, 3-4, 5-8, >8.
 CLASSES = ((1, 1, "primary particles", "#4a7fb5"),
            (2, 2, "agglomerates of 2", "#e07b00"),
            (3, 4, "agglomerates of 3-4", "#c0282d"),
            (5, 8, "agglomerates of 5-8", "#7b2a8c"),
            (9, None, "agglomerates of more than 8", "#222222"))
-
-__all__ = ["snapshot", "mesh_bounds", "ParticlesError"]
-
-
-class ParticlesError(RuntimeError):
-    """A case or time without Lagrangian data, or a bad window."""
-
-
-def mesh_bounds(case):
-    """(lo, hi) of constant/polyMesh/points, and whether the boundary has cyclics.
-
-    Returns None for the bounds when the mesh cannot be read.
-    """
-    mesh = os.path.join(case, "constant", "polyMesh")
-    bounds = None
-    try:
-        pts = fl.read_foam_list(os.path.join(mesh, "points"), 3)
-        bounds = (pts.min(axis=0), pts.max(axis=0))
-    except (fl.FoamFileError, OSError, ValueError):
-        pass
-    cyclic = False
-    path = os.path.join(mesh, "boundary")
-    if os.path.isfile(path):
-        with open(path) as fh:
-            cyclic = re.search(r"\btype\s+cyclic\s*;", fh.read()) is not None
-    return bounds, cyclic
-
-
-def snapshot(case, time=None, centre=None, size=DEFAULT_SIZE, cloud="kinematicCloud",
-             d_primary=None, period=None):
-    """The particles of ``case`` at ``time`` inside a window.
-
-    ``time``: a time name or number (default: the latest with cloud data).
-    ``centre`` (x, y) [m]: default the middle of the mesh. ``size`` (w, h) [m].
-    ``d_primary``: default the smallest d of the cloud at that time.
-    ``period``: the cyclic length along x for periodic images (default: the
-    mesh's x-length when its boundary has cyclic patches, else none).
-    Returns a dict: ``time`` (name), ``centre``, ``size``, ``bounds`` (mesh
-    lo, hi or None), ``d_primary``, ``n_total``, ``n_agglomerates_total``
-    (parcels with d > d_primary in the whole cloud), and for the particles
-    in the window (circles touching it, images included): ``x`` (k, 2),
-    ``d`` (k,), ``n`` (k,) primaries per particle, ``primary`` (k,) bool.
-    Raises ParticlesError for a case or time without cloud data.
-    """
-    if not os.path.isdir(case):
-        raise ParticlesError("no such case directory: %s" % case)
-    try:
-        times = fl.cloud_times(case, cloud)
-    except fl.FoamFileError as err:
-        raise ParticlesError(str(err))
-    if not times:
-        raise ParticlesError("%s has no Lagrangian data of cloud '%s' at any time "
-                             "(<time>/lagrangian/%s/positions): run the case first"
-                             % (case, cloud, cloud))
-    if time is None:
-        name = times[-1]
-    else:
-        try:
-            time = float(time)
-        except ValueError:
-            raise ParticlesError("not a time: %r" % time)
-        match = [t for t in times
-                 if abs(fl.time_value(t) - float(time)) <= 1e-9 * max(1.0, abs(float(time)))]
-        if not match:
-            raise ParticlesError("%s has no cloud data at t = %s; times with data: %s"
-                                 % (case, time, " ".join(times)))
-        name = match[0]
-    try:
-        c = fl.read_cloud(case, name, cloud)
-    except fl.FoamFileError as err:
-        raise ParticlesError(str(err))
-    if c["n"] == 0 or "d" not in c:
-        raise ParticlesError("%s: the cloud has no particles (or no 'd' file) at t = %s"
-                             % (case, name))
-    bounds, cyclic = mesh_bounds(case)
-    if centre is None:
-        if bounds is not None:
-            centre = 0.5 * (bounds[0][:2] + bounds[1][:2])
-        else:
-            centre = 0.5 * (c["positions"][:, :2].min(axis=0) + c["positions"][:, :2].max(axis=0))
-    centre = np.asarray(centre, dtype=float)
-    size = np.asarray(size, dtype=float)
-    if size.shape != (2,) or not np.all(size > 0):
-        raise ParticlesError("the window size must be two positive lengths, got %s" % size)
-    if period is None and cyclic and bounds is not None:
-        period = float(bounds[1][0] - bounds[0][0])
-    d = c["d"]
-    dp = float(d.min()) if d_primary is None else float(d_primary)
-    if not dp > 0:
-        raise ParticlesError("the primary diameter must be positive, got %g" % dp)
-    x = c["positions"][:, :2]
-    shifts = [0.0] if not period else [-period, 0.0, period]
-    xs, ds = [], []
-    lo, hi = centre - size / 2, centre + size / 2
-    for s in shifts:
-        xi = x + np.array([s, 0.0])
-        r = d / 2
-        inside = np.all((xi + r[:, None] >= lo) & (xi - r[:, None] <= hi), axis=1)
-        xs.append(xi[inside])
-        ds.append(d[inside])
-    xw = np.concatenate(xs) if xs else np.zeros((0, 2))
-    dw = np.concatenate(ds) if ds else np.zeros(0)
-    n = np.maximum(1, np.rint((dw / dp) ** 3)).astype(int)
-    primary = dw <= dp * (1 + 1e-6)
-    n[primary] = 1
-    return {
-        "case": case, "time": name, "centre": centre, "size": size, "bounds": bounds,
-        "period": period, "d_primary": dp, "n_total": int(c["n"]),
-        "n_agglomerates_total": int(np.sum(d > dp * (1 + 1e-6))),
-        "x": xw, "d": dw, "n": n, "primary": primary,
-    }
 
 
 def draw(s, output, unit=1e-3):

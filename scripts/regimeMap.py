@@ -13,29 +13,31 @@ Needs the project's environment: source scripts/env.sh first.
 """
 import argparse
 import copy
-import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import cohesive_collide as cc  # noqa: E402
-import resolvedContact as rc  # noqa: E402
+from cohesivehs import calculator as cc
+from cohesivehs import materials
+from cohesivehs.theory import contact as rc
+from cohesivehs.theory.hard_sphere import critical_speed
 
 
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--d1", type=float, default=10e-6, help="diameter 1 [m] (10e-6)")
-    p.add_argument("--d2", type=float, default=10e-6, help="diameter 2 [m] (10e-6)")
-    p.add_argument("--rho", type=float, default=2200.0, help="density [kg/m3] (2200)")
-    p.add_argument("--e", type=float, default=0.9, help="normal restitution (0.9)")
-    p.add_argument("--f", type=float, default=0.15, help="friction coefficient (0.15)")
-    p.add_argument("--A", type=float, default=1e-19, help="Hamaker constant [J] (1e-19)")
-    p.add_argument("--E", type=float, default=7e10, help="Young's modulus [Pa] (7e10)")
-    p.add_argument("--nu", type=float, default=0.16, help="Poisson ratio (0.16)")
+    p.add_argument("--d1", type=float, default=materials.D, help="diameter 1 [m] (10e-6)")
+    p.add_argument("--d2", type=float, default=materials.D, help="diameter 2 [m] (10e-6)")
+    p.add_argument("--rho", type=float, default=materials.RHO, help="density [kg/m3] (2200)")
+    p.add_argument("--e", type=float, default=materials.RESTITUTION,
+                   help="normal restitution (0.9)")
+    p.add_argument("--f", type=float, default=materials.FRICTION,
+                   help="friction coefficient (0.15)")
+    p.add_argument("--A", type=float, default=materials.A, help="Hamaker constant [J] (1e-19)")
+    p.add_argument("--E", type=float, default=materials.E, help="Young's modulus [Pa] (7e10)")
+    p.add_argument("--nu", type=float, default=materials.NU, help="Poisson ratio (0.16)")
     p.add_argument("--Ct", type=float, default=1.43, help="contact-time coefficient (1.43)")
-    p.add_argument("--Dc", type=float, default=2e-10, help="contact separation [m] (2e-10)")
+    p.add_argument("--Dc", type=float, default=materials.DC, help="contact separation [m] (2e-10)")
     p.add_argument("--tangentialCriterion", choices=["paper", "none"], default="paper")
     p.add_argument("--cohesion", choices=["hamakerContact", "hertzDMT"],
                    default="hamakerContact", help="cohesion law (hamakerContact)")
@@ -49,7 +51,7 @@ def parse_args(argv=None):
 
 def main(argv=None):
     args = parse_args(argv)
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs.update(e=args.e, f=args.f, tangentialCriterion=args.tangentialCriterion,
                   cohesion=args.cohesion)
     coeffs["hamakerContactCoeffs"] = dict(A=args.A, E=args.E, nu=args.nu,
@@ -58,7 +60,7 @@ def main(argv=None):
     hamaker = args.cohesion == "hamakerContact"
 
     if hamaker:
-        v_ref = cc.critical_speed(args.d1, args.d2, args.rho, args.rho, coeffs)
+        v_ref = critical_speed(args.d1, args.d2, args.rho, args.rho, coeffs)
         reference = "closed form"
     else:
         pair = rc.Pair(d1=args.d1, d2=args.d2, rho1=args.rho, rho2=args.rho, E=args.E,

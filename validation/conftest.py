@@ -1,9 +1,10 @@
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-sys.path.insert(0, HERE)
+# The project's package, scripts/cohesivehs, also when pytest runs outside
+# the shell of scripts/env.sh (which puts scripts/ on PYTHONPATH); pytest
+# itself finds the tests' helpers beside this file (reference_*.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
 
 # The fast tier (`bash scripts/test.sh -m fast`, about a minute): the law
 # through the calculator, its inputs, the theory and the scheduler on its own;

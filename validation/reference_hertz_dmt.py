@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A Python implementation of hertzDMT's reduced resolved contact, written
 from its equations (src/cohesionModels/hertzDMT/hertzDMT.H), to check the
-C++ law's damping, critical speed and table to their own accuracy.
+C++ law's damping, critical speed and table to their own accuracy. It
+shares nothing with the C++ code; of the package only E* (materials).
 
 In units of the overlap delta0 = (F/K)^(2/3), K = (4/3) E* sqrt(r*),
 F = A r*/(6 Dc^2), and the speed V = sqrt(F delta0/m*), the head-on contact is
@@ -15,7 +16,7 @@ kept to half the way out near x = 0, where x^(1/4) is singular.
 """
 import math
 
-import cohesive_collide as cc
+from cohesivehs import materials
 
 TOL = 1e-10
 TABLE_SPAN = 1e4            # the table's last speed over the critical one
@@ -114,7 +115,7 @@ def restitution(v, alpha):
 def speed_unit(mEff, rEff, A, E, nu, Dc=2e-10):
     """V = sqrt(F delta0/m*) [m/s]."""
     F = A * rEff / (6 * Dc**2)
-    K = 4 / 3 * cc.effective_modulus(E, nu) * math.sqrt(rEff)
+    K = 4 / 3 * materials.effective_modulus(E, nu) * math.sqrt(rEff)
     return math.sqrt(F * (F / K) ** (2 / 3) / mEff)
 
 

@@ -26,12 +26,16 @@ import os
 import numpy as np
 import pytest
 
-import benchmark as bm
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
+from cohesivehs import materials, readers
+from cohesivehs.materials import D, NU, PAPER_COEFFS, RESTITUTION, RHO
+from cohesivehs.benchmark import accuracy, core
+from cohesivehs.cases import channel, models, pair
+from cohesivehs.cases import gas as hdg
+from cohesivehs.theory import contact as rc
+from cohesivehs.theory import hard_sphere as hs
+from cohesivehs.theory import soft_sphere
+
 import reference_hertz_dmt as ref
-import soft_sphere
 
 # calibrate() for E = 1e6 Pa, e = 0.9 and the channel's spheres (written in
 # validation/results/calibration.json by benchmark.py); not recomputed here,
@@ -41,9 +45,9 @@ GAMMA = 26040.3
 
 
 def pair_contacts(directory, speed, gamma):
-    case = bm.pair_case(str(directory), speed, {"alpha": ALPHA, "gamma": gamma})
-    bm.run_case(case)
-    c = bm.read_contacts(str(directory))
+    case = pair.pair_case(str(directory), speed, {"alpha": ALPHA, "gamma": gamma})
+    core.run_case(case)
+    c = readers.read_contacts(str(directory))
     return int(c["onsets"][-1]), int(c["ends"][-1]), int(c["open"][-1])
 
 
@@ -57,31 +61,31 @@ def test_contact_counter_keeps_a_bonded_pair_open(tmp_path):
 
 
 def test_contact_counter_sees_no_contact_of_a_pair_moving_apart(tmp_path):
-    case = bm.pair_case(str(tmp_path / "pair"), 0.1, {"alpha": ALPHA, "gamma": 0.0})
-    c = fl.read_cloud(case["directory"], "0")
-    hdg.write_cloud(case["directory"], c["positions"], -c["U"], bm.D, bm.RHO)
-    bm.run_case(case)
-    c = bm.read_contacts(case["directory"])
+    case = pair.pair_case(str(tmp_path / "pair"), 0.1, {"alpha": ALPHA, "gamma": 0.0})
+    c = readers.read_cloud(case["directory"], "0")
+    hdg.write_cloud(case["directory"], c["positions"], -c["U"], D, RHO)
+    core.run_case(case)
+    c = readers.read_contacts(case["directory"])
     assert (c["onsets"][-1], c["ends"][-1], c["open"][-1]) == (0, 0, 0)
 
 
 def test_calibrated_alpha_gives_the_restitution_at_any_speed():
-    stuck, vout = soft_sphere.head_on([0.01, 1.0], bm.E_SOFT, bm.NU_P, bm.D, bm.RHO,
+    stuck, vout = soft_sphere.head_on([0.01, 1.0], models.E_SOFT, NU, D, RHO,
                                       ALPHA, 0.0, steps_per_contact=2000)
     assert not stuck.any()
-    assert np.allclose(vout / [0.01, 1.0], bm.RESTITUTION, atol=1e-5)
+    assert np.allclose(vout / [0.01, 1.0], RESTITUTION, atol=1e-5)
 
 
 def test_calibrated_cohesion_sticks_below_the_hard_sphere_critical_speed():
-    v = cc.critical_speed(bm.D, bm.D, bm.RHO, bm.RHO, cc.PAPER_COEFFS)
+    v = hs.critical_speed(D, D, RHO, RHO, PAPER_COEFFS)
     assert v == pytest.approx(0.0522, abs=1e-4)
-    stuck, _ = soft_sphere.head_on([0.99 * v, 1.01 * v], bm.E_SOFT, bm.NU_P, bm.D, bm.RHO,
+    stuck, _ = soft_sphere.head_on([0.99 * v, 1.01 * v], models.E_SOFT, NU, D, RHO,
                                    ALPHA, GAMMA)
     assert list(stuck) == [True, False]
     # v_crit ~ gamma^(5/2) for small overlaps (delta_eq = 0.014 d here, 1.2%
     # off at half gamma): half gamma, 2^-2.5 times the speed, within 3%
-    stuck, _ = soft_sphere.head_on(2 ** -2.5 * np.array([0.97 * v, 1.03 * v]), bm.E_SOFT,
-                                   bm.NU_P, bm.D, bm.RHO, ALPHA, GAMMA / 2)
+    stuck, _ = soft_sphere.head_on(2 ** -2.5 * np.array([0.97 * v, 1.03 * v]), models.E_SOFT,
+                                   NU, D, RHO, ALPHA, GAMMA / 2)
     assert list(stuck) == [True, False]
 
 
@@ -111,14 +115,14 @@ End
 def test_parse_log_and_step_cost(tmp_path):
     path = tmp_path / "log"
     path.write_text(LOG)
-    steps = bm.parse_log(str(path))
+    steps = core.parse_log(str(path))
     assert [s["time"] for s in steps] == [1e-6, 2e-6, 3e-6]
     assert [s["subCycles"] for s in steps] == [12, 12, 1]
     assert [s["nan"] for s in steps] == [False, True, False]
-    assert bm.step_cost(steps, 1) == pytest.approx(0.375)
-    assert bm.step_cost(steps, 0) == pytest.approx(1.25 / 3)
+    assert core.step_cost(steps, 1) == pytest.approx(0.375)
+    assert core.step_cost(steps, 0) == pytest.approx(1.25 / 3)
     with pytest.raises(ValueError):
-        bm.step_cost(steps, 3)
+        core.step_cost(steps, 3)
 
 
 def test_table_and_csv(tmp_path):
@@ -126,37 +130,37 @@ def test_table_and_csv(tmp_path):
              "ratioToNone": 1.0},
             {"scene": "gas", "model": "pairCollision", "resolution": 12, "N": 2000,
              "ratioToNone": float("nan"), "note": "skipped"}]
-    text = bm.format_table(rows).splitlines()
+    text = core.format_table(rows).splitlines()
     assert text[0].split()[:3] == ["scene", "model", "resolution"]
     assert "0.0021" in text[1] and "skipped" in text[2] and " - " in text[2]
     path = tmp_path / "t.csv"
-    bm.write_csv(str(path), rows)
+    core.write_csv(str(path), rows)
     back = list(csv.DictReader(open(path)))
-    assert list(back[0]) == list(bm.COLUMNS)
+    assert list(back[0]) == list(core.COLUMNS)
     assert back[0]["sPerStep"] == "0.0021" and back[1]["ratioToNone"] == ""
     assert back[1]["note"] == "skipped" and back[0]["note"] == ""
 
 
 def test_tiles():
-    assert [bm._tiles(k) for k in (1, 10, 100, 7)] == [(1, 1), (5, 2), (10, 10), (7, 1)]
+    assert [hdg.tiles(k) for k in (1, 10, 100, 7)] == [(1, 1), (5, 2), (10, 10), (7, 1)]
 
 
 def test_gas_tiling_keeps_the_disks_apart(tmp_path):
-    case = bm.gas_case(str(tmp_path / "gas"), 60, "none", steps=2, base=10)
-    p = fl.read_positions(os.path.join(case["directory"], "0", "lagrangian",
+    case = hdg.gas_case(str(tmp_path / "gas"), 60, "none", steps=2, base=10)
+    p = readers.read_positions(os.path.join(case["directory"], "0", "lagrangian",
                                        "kinematicCloud", "positions"))[0][:, :2]
     box = np.array(case["L"])
     assert len(p) == 60 and (p >= 0).all() and (p < box).all()
     dx = p[:, None, :] - p[None, :, :]
     dx -= box * np.round(dx / box)
     dist = np.hypot(dx[..., 0], dx[..., 1]) + np.eye(60)
-    assert dist.min() > bm.D
+    assert dist.min() > D
     # the same number density as the base box
     assert box[0] / box[1] == pytest.approx(3 / 2)
 
 
 def test_poiseuille_cells():
-    u = bm.poiseuille_cells(5, 32, 1e-4, 5.0)
+    u = channel.poiseuille_cells(5, 32, 1e-4, 5.0)
     assert u.shape == (160,)
     rows = u.reshape(32, 5)
     assert np.all(rows == rows[:, :1])
@@ -166,7 +170,7 @@ def test_poiseuille_cells():
 
 
 def test_channel_case_scales_the_length_with_the_count(tmp_path):
-    case = bm.channel_case(str(tmp_path / "ch"), 2000, "pairCollision",
+    case = channel.channel_case(str(tmp_path / "ch"), 2000, "pairCollision",
                            {"alpha": ALPHA, "gamma": GAMMA}, steps=2)
     assert case["nx"] == 13
     # within 2% of the tutorial's 20000 particles in 128 x 32 cells
@@ -185,59 +189,59 @@ def test_channel_case_scales_the_length_with_the_count(tmp_path):
 # ---- the accuracy part ---------------------------------------------------------
 
 def dmt_critical_speed(E, A):
-    m = bm.RHO * math.pi * bm.D ** 3 / 6
-    return ref.sticking_speed(ref.damping_for(bm.RESTITUTION)) * ref.speed_unit(
-        m / 2, bm.D / 4, A, E, bm.NU_P)
+    m = RHO * math.pi * D ** 3 / 6
+    return ref.sticking_speed(ref.damping_for(RESTITUTION)) * ref.speed_unit(
+        m / 2, D / 4, A, E, NU)
 
 
 def test_rescaled_hamaker_keeps_the_critical_speed():
-    v = dmt_critical_speed(bm.E_HARD, 1e-19)
+    v = dmt_critical_speed(materials.E, 1e-19)
     assert v == pytest.approx(0.023484, rel=1e-4)
-    for E in bm.ACC_SOFT_E:
-        assert dmt_critical_speed(E, bm.rescaled_hamaker(E)) == pytest.approx(v, rel=1e-12)
+    for E in accuracy.ACC_SOFT_E:
+        assert dmt_critical_speed(E, rc.rescaled_hamaker(E)) == pytest.approx(v, rel=1e-12)
     # unscaled, the 1 MPa contact would stick far faster pairs
     assert dmt_critical_speed(1e6, 1e-19) > 5 * v
 
 
 @pytest.mark.parametrize("E", [1e6, 1e8])
 def test_softened_hertz_dmt_sticks_below_and_bounces_above(tmp_path, E):
-    v = dmt_critical_speed(bm.E_HARD, 1e-19)
+    v = dmt_critical_speed(materials.E, 1e-19)
     for factor, bonded in ((0.98, 1), (1.02, 0)):
-        case = bm.pair_case(str(tmp_path / ("pair_%g" % factor)), factor * v, None,
+        case = pair.pair_case(str(tmp_path / ("pair_%g" % factor)), factor * v, None,
                             resolution=40, young=E)
-        bm.run_case(case)
-        c = bm.read_contacts(case["directory"])
+        core.run_case(case)
+        c = readers.read_contacts(case["directory"])
         assert (c["onsets"][-1], c["open"][-1]) == (1, bonded), (E, factor)
 
 
 def test_clusters_of_touching_spheres_across_the_periodic_box(tmp_path):
-    case = bm.gas_case(str(tmp_path / "gas"), 10, "none", steps=2, base=10, phi=0.01)
+    case = hdg.gas_case(str(tmp_path / "gas"), 10, "none", steps=2, base=10, phi=0.01)
     L = np.array(case["L"])
-    z = 0.5 * L[0] / max(3, int(L[0] // (2.5 * bm.D)))
-    x = [[0.3 * bm.D, 0.5 * L[1]], [L[0] - 0.69 * bm.D, 0.5 * L[1]],    # across x
-         [0.5 * L[0], 0.5 * L[1]], [0.5 * L[0] + 0.999 * bm.D, 0.5 * L[1]],
-         [0.5 * L[0] + 1.998 * bm.D, 0.5 * L[1]],                      # a chain of 3
-         [0.5 * L[0], 0.2 * L[1]], [0.5 * L[0] + 1.001 * bm.D, 0.2 * L[1]]]  # apart
+    z = 0.5 * L[0] / max(3, int(L[0] // (2.5 * D)))
+    x = [[0.3 * D, 0.5 * L[1]], [L[0] - 0.69 * D, 0.5 * L[1]],    # across x
+         [0.5 * L[0], 0.5 * L[1]], [0.5 * L[0] + 0.999 * D, 0.5 * L[1]],
+         [0.5 * L[0] + 1.998 * D, 0.5 * L[1]],                      # a chain of 3
+         [0.5 * L[0], 0.2 * L[1]], [0.5 * L[0] + 1.001 * D, 0.2 * L[1]]]  # apart
     x = np.column_stack([x, np.full(len(x), z)])
-    hdg.write_cloud(case["directory"], x, np.zeros_like(x), bm.D, bm.RHO)
-    sizes = bm.clusters(case["directory"], "pairHertzDMT", L)
+    hdg.write_cloud(case["directory"], x, np.zeros_like(x), D, RHO)
+    sizes = accuracy.clusters(case["directory"], "pairHertzDMT", L)
     assert sorted(sizes) == [1, 1, 2, 3]
-    assert list(bm.size_distribution(sizes)) == [0.5, 0.5, 0.0]
+    assert list(accuracy.size_distribution(sizes)) == [0.5, 0.5, 0.0]
     # the hard sphere's agglomerates by volume
-    d = bm.D * np.cbrt([1, 2, 5])
-    hdg.write_cloud(case["directory"], x[:3], np.zeros((3, 3)), d, bm.RHO)
-    assert list(bm.clusters(case["directory"], "cohesiveHardSphere", L)) == [1, 2, 5]
+    d = D * np.cbrt([1, 2, 5])
+    hdg.write_cloud(case["directory"], x[:3], np.zeros((3, 3)), d, RHO)
+    assert list(accuracy.clusters(case["directory"], "cohesiveHardSphere", L)) == [1, 2, 5]
 
 
 def test_accuracy_summary_errors():
     def row(name, seed, coll, agg, shares):
         return {"name": name, "label": name, "seed": seed, "collisions": coll,
                 "agglomerations": agg, "fraction": agg / coll, "cost": 10.0 * seed,
-                "subCycles": 1, **{"share" + k: v for k, v in zip(bm.ACC_SIZES, shares)}}
+                "subCycles": 1, **{"share" + k: v for k, v in zip(accuracy.ACC_SIZES, shares)}}
     rows = [row("reference", 1, 100, 10, (1, 0, 0)), row("reference", 2, 120, 12, (0.5, 0.5, 0)),
             row("reference_res5", 1, 105, 10, (0, 0, 0)),
             row("cand", 1, 150, 30, (1, 0, 0)), row("cand", 2, 150, 30, (1, 0, 0))]
-    s = {r["name"]: r for r in bm.accuracy_summary(rows)}
+    s = {r["name"]: r for r in accuracy.accuracy_summary(rows)}
     ref_, cand, res = s["reference"], s["cand"], s["reference_res5"]
     assert ref_["collisions"] == 110 and ref_["collisionsSE"] == pytest.approx(10)
     assert ref_["fraction"] == pytest.approx(0.1) and ref_["fractionSE"] == 0

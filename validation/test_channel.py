@@ -17,15 +17,13 @@ import sys
 import numpy as np
 import pytest
 
-import checkPoiseuille as cp
-import foam_lagrangian as fl
-import plotCollisions as pc
-import plotParticles as pp
+from cohesivehs import materials, readers
+from cohesivehs import poiseuille as cp
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 CHANNEL = os.path.join(TOP, "tutorials", "channelAgglomeration")
 SCRIPTS = os.path.join(TOP, "scripts")
-D = 10e-6
+D = materials.D
 
 
 def tutorial_copy(tmp_path):
@@ -230,7 +228,7 @@ def test_collisions_are_joined_over_restarts(tmp_path):
     # restarted from the write at t = 3: its rows after 3 replace the first run's
     write_counters(case, "3", [(4, 8, 4, 4, 0, 1, 96), (5, 10, 6, 4, 0, 1, 96),
                                (6, 12, 6, 6, 0, 1, 94)])
-    c = pc.read_collisions(str(case))
+    c = readers.read_collisions(str(case))
     np.testing.assert_array_equal(c["time"], [1, 2, 3, 4, 5, 6])
     np.testing.assert_array_equal(c["collisions"], [0, 2, 4, 8, 10, 12])
     np.testing.assert_array_equal(c["agglomerations"], [0, 1, 2, 4, 4, 6])
@@ -267,14 +265,14 @@ def test_snapshot_tells_agglomerates_from_primaries(tmp_path):
     x = [(0.020, 0.005), (0.0201, 0.005), (0.0202, 0.005), (0.03998, 0.005), (1e-5, 0.005)]
     d = [D, D * 2 ** (1 / 3), D * 5 ** (1 / 3), D, D * 3 ** (1 / 3)]
     write_cloud(case, "0.01", x, d)
-    s = pp.snapshot(str(case), period=0.04, centre=(0.0201, 0.005), size=(1e-3, 1e-3))
+    s = readers.snapshot(str(case), period=0.04, centre=(0.0201, 0.005), size=(1e-3, 1e-3))
     assert s["time"] == "0.01" and s["d_primary"] == D and s["n_total"] == 5
     np.testing.assert_array_equal(s["n"], [1, 2, 5])
     np.testing.assert_array_equal(s["primary"], [True, False, False])
     assert s["n_agglomerates_total"] == 3
     # across the cyclic end: the particle at x = 10 um and the image of the
     # one at L - 20 um
-    s = pp.snapshot(str(case), period=0.04, centre=(0.0, 0.005), size=(1e-4, 1e-4))
+    s = readers.snapshot(str(case), period=0.04, centre=(0.0, 0.005), size=(1e-4, 1e-4))
     np.testing.assert_allclose(sorted(s["x"][:, 0]), [-2e-5, 1e-5], rtol=1e-9)
     np.testing.assert_array_equal(sorted(s["n"]), [1, 3])
     out = tmp_path / "fig6.png"
@@ -316,7 +314,7 @@ def check_books(case, n0, proc):
     decrease, agglomerations never above collisions; no particle lost or
     outside the channel; the printed totals (of the figures) the run's own.
     Returns the counters and the write times."""
-    c = pc.read_collisions(case)
+    c = readers.read_collisions(case)
     books = np.column_stack([c["collisions"], c["bounces"], c["agglomerations"],
                              c["repeats"], c["wallCollisions"]])
     assert np.all(np.diff(books, axis=0) >= 0)
@@ -324,11 +322,11 @@ def check_books(case, n0, proc):
     assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
     mass0 = n0 * 2200 * np.pi * D ** 3 / 6
     L, H = 0.012, 0.003
-    times = fl.cloud_times(case)
+    times = readers.cloud_times(case)
     assert len(times) >= 5
     for name in times:
-        cloud = fl.read_cloud(case, name)
-        t = fl.time_value(name)
+        cloud = readers.read_cloud(case, name)
+        t = readers.time_value(name)
         k = np.argmin(np.abs(c["time"] - t))
         assert abs(c["time"][k] - t) < 1e-9
         assert cloud["n"] == n0 - c["agglomerations"][k] == c["parcels"][k]
@@ -359,17 +357,17 @@ def test_the_reduced_channel_runs_and_keeps_its_books(reduced_channel):
 
     # Decomposed in two slabs (the cyclic ends join them as well): the same
     # counters and, reconstructed, the same cloud
-    serial = {name: fl.read_cloud(part, name) for name in times}
+    serial = {name: readers.read_cloud(part, name) for name in times}
     proc = subprocess.run(["./Allrun"] + REDUCED + ["-np", "2"], cwd=dest,
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "developed before" in proc.stdout
-    c2 = pc.read_collisions(part)
+    c2 = readers.read_collisions(part)
     for key in ("time", "collisions", "bounces", "agglomerations", "repeats", "parcels"):
         np.testing.assert_array_equal(c2[key], c[key])
-    assert fl.cloud_times(part) == times
+    assert readers.cloud_times(part) == times
     for name in times:
-        a, b = serial[name], fl.read_cloud(part, name)
+        a, b = serial[name], readers.read_cloud(part, name)
         rows = [np.column_stack([s["d"], s["positions"], s["U"]]) for s in (a, b)]
         rows = [r[np.lexsort(r.T[::-1])] for r in rows]
         np.testing.assert_allclose(rows[1], rows[0], rtol=1e-9, atol=1e-12)
@@ -413,7 +411,7 @@ def test_the_reduced_coupled_channel_keeps_its_books(reduced_channel):
     np.testing.assert_allclose(t, c["time"], rtol=0, atol=1e-12)
     assert np.all(np.abs(Umean[10:] / 5 - 1) < 1e-3), np.abs(Umean / 5 - 1).max()
 
-    cloud = fl.read_cloud(case, times[-1])
+    cloud = readers.read_cloud(case, times[-1])
     momentum = (cloud["rho"] * np.pi * cloud["d"] ** 3 / 6 * cloud["U"][:, 0]).sum()
     fluidMass = 1.2 * 0.012 * 0.003 * 0.003 / 32
     # Every step's g (the next step's force) and its correction of U, which

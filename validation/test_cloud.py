@@ -20,16 +20,15 @@ import subprocess
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
-import kinetic_theory as kt
-import plotCollisions as pc
+from cohesivehs import calculator as cc
+from cohesivehs import foamfile, materials, readers
+from cohesivehs.cases import gas as hdg
+from cohesivehs.theory import kinetic as kt
 
 TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
 S45 = math.sqrt(0.5)
-D = 10e-6
+D = materials.D
 
 
 COLUMNS = ("time", "collisions", "bounces", "agglomerations", "repeats", "wallCollisions",
@@ -40,23 +39,18 @@ def counters(case):
     """collisions.dat of a case over all its start times, as plotCollisions
     reads it: columns time, collisions, bounces, agglomerations, repeats,
     wallCollisions, parcels."""
-    c = pc.read_collisions(case)
+    c = readers.read_collisions(case)
     return np.column_stack([c[k] for k in COLUMNS])
 
 
 def set_entry(path, key, value):
-    with open(path) as fh:
-        text = fh.read()
-    text, count = re.subn(r"(?m)^(\s*%s\s+)[^;]*;" % key, r"\g<1>%s;" % value, text)
-    assert count == 1, (path, key)
-    with open(path, "w") as fh:
-        fh.write(text)
+    foamfile.set_entries(path, {key: str(value)}, indented=True)
 
 
 def spheres_of(cloud):
     """(origId order) U, omega of the parcels of a read cloud."""
     order = np.argsort(cloud["origId"])
-    return cloud["U"][order], fl.angular_velocity(cloud)[order], cloud["positions"][order]
+    return cloud["U"][order], readers.angular_velocity(cloud)[order], cloud["positions"][order]
 
 
 # --------------------------------------------------------- two particles
@@ -71,7 +65,7 @@ def fig4_cases(tmp_path_factory):
 
 
 def fig4_calculator(cohesion):
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs["cohesion"] = cohesion
     p = cc.pair_at_contact(15e-6, 10e-6, (S45, S45, 0), (0.07, 0, 0), (-0.035, 0, 0))
     (r,) = cc.run(coeffs, [p])
@@ -83,9 +77,9 @@ def fig4_calculator(cohesion):
 def test_two_particle_case_matches_calculator(fig4_cases, case, cohesion):
     directory = str(fig4_cases / case)
     expected = fig4_calculator(cohesion)
-    before = fl.read_cloud(directory, "0.001")
-    after = fl.read_cloud(directory, "0.0011")
-    last = fl.read_cloud(directory, "0.002")
+    before = readers.read_cloud(directory, "0.001")
+    after = readers.read_cloud(directory, "0.0011")
+    last = readers.read_cloud(directory, "0.002")
     U, omega, _ = spheres_of(after)
     for i, key in enumerate(("1", "2")):
         np.testing.assert_allclose(U[i], expected["U" + key], rtol=1e-9, atol=1e-9 * 0.07)
@@ -108,8 +102,8 @@ def test_two_particle_case_matches_calculator(fig4_cases, case, cohesion):
 
 
 def test_cyclic_pair_collides_as_the_direct_pair(fig4_cases):
-    direct = spheres_of(fl.read_cloud(str(fig4_cases / "classic"), "0.0011"))
-    cyclic = spheres_of(fl.read_cloud(str(fig4_cases / "cyclic"), "0.0011"))
+    direct = spheres_of(readers.read_cloud(str(fig4_cases / "classic"), "0.0011"))
+    cyclic = spheres_of(readers.read_cloud(str(fig4_cases / "cyclic"), "0.0011"))
     np.testing.assert_allclose(cyclic[0], direct[0], rtol=1e-9, atol=1e-11)
     np.testing.assert_allclose(cyclic[1], direct[1], rtol=1e-9, atol=1e-6)
 
@@ -117,7 +111,7 @@ def test_cyclic_pair_collides_as_the_direct_pair(fig4_cases):
 # ----------------------------------------------------- periodic disk gas
 
 def elastic_coeffs(e=1.0):
-    c = copy.deepcopy(cc.PAPER_COEFFS)
+    c = copy.deepcopy(materials.PAPER_COEFFS)
     c.update(e=e, f=0.0, cohesion="none")
     return c
 
@@ -159,8 +153,8 @@ def test_hard_disk_gas_collision_frequency_is_enskogs(tmp_path, phi):
     assert collisions > 4000
     assert measured == pytest.approx(omega, rel=3 / math.sqrt(collisions) + 0.03)
     # Elastic, frictionless: kinetic energy constant; no pair left overlapping
-    for name in fl.cloud_times(gas["directory"]):
-        cloud = fl.read_cloud(gas["directory"], name)
+    for name in readers.cloud_times(gas["directory"]):
+        cloud = readers.read_cloud(gas["directory"], name)
         energy = 0.5 * m * (cloud["U"] ** 2).sum()
         assert energy == pytest.approx(gas["n"] * m * 0.05**2, rel=1e-12)
         assert min_distance_over_sigma(cloud["positions"], gas["L"]) > 1 - 1e-9
@@ -177,10 +171,10 @@ def test_hard_disk_gas_cools_by_haffs_law(tmp_path):
     gas = gas_run(tmp_path / "haff", elastic_coeffs(e), n=n, phi=phi, seed=2, dt_over=0.1,
                   t_over=3 * tau * u / D, writes=10)
     checked = 0
-    for name in fl.cloud_times(gas["directory"])[1:]:
-        cloud = fl.read_cloud(gas["directory"], name)
+    for name in readers.cloud_times(gas["directory"])[1:]:
+        cloud = readers.read_cloud(gas["directory"], name)
         T = 0.5 * m * (cloud["U"][:, :2] ** 2).sum(1).mean()
-        t = fl.time_value(name)
+        t = readers.time_value(name)
         assert T == pytest.approx(kt.haff_temperature(t, T0, e, omega0), rel=0.10)
         checked += 1
     assert checked >= 8 and T < 0.2 * T0
@@ -204,7 +198,7 @@ def test_collision_count_independent_of_time_step(tmp_path):
 # ----------------------------------------------------------- agglomeration
 
 def agglomerating_gas(directory, end_steps=100):
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     u = 0.03
     dt = 0.2 * D / u
     return hdg.make_case(str(directory), n=400, phi=0.25, u_scale=u, seed=3, coeffs=coeffs,
@@ -217,9 +211,9 @@ def assert_agglomeration_books(gas, dat):
     agglomerations parcels as counted, one particle each, all in the box."""
     m0 = gas["n"] * gas["mass"]
     L = gas["L"]
-    for name in fl.cloud_times(gas["directory"]):
-        cloud = fl.read_cloud(gas["directory"], name)
-        t = fl.time_value(name)
+    for name in readers.cloud_times(gas["directory"]):
+        cloud = readers.read_cloud(gas["directory"], name)
+        t = readers.time_value(name)
         row = dat[np.argmin(np.abs(dat[:, 0] - t))] if t > 0 else [0, 0, 0, 0, 0, 0, gas["n"]]
         mass = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
         assert mass == pytest.approx(m0, rel=1e-12)
@@ -300,8 +294,8 @@ def test_wall_is_touched_by_the_surface(tmp_path):
     props.write_text(text)
     subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
     subprocess.run(["./Allrun"], cwd=case, check=True, capture_output=True)
-    first = spheres_of(fl.read_cloud(str(case), "0.0001"))
-    last = spheres_of(fl.read_cloud(str(case), "0.002"))
+    first = spheres_of(readers.read_cloud(str(case), "0.0001"))
+    last = spheres_of(readers.read_cloud(str(case), "0.002"))
     r = 7.5e-6
     x1 = first[2][0]
     t_wall = 1e-4 + (x1[1] - r) / 0.3
@@ -332,7 +326,7 @@ def injection_case(directory, source="classic", n=2000, seed=1, velocity="zero",
         "sizeDistribution": {"type": "fixedValue",
                              "fixedValueDistribution": {"value": "10e-6"}},
     }
-    text = text[:a] + cc.foam_dict({"injectionModels": {"particles": injection}}, "    ") \
+    text = text[:a] + foamfile.foam_dict({"injectionModels": {"particles": injection}}, "    ") \
         + "\n\n" + text[b:]
     props.write_text(text)
     control = case / "system" / "controlDict"
@@ -350,7 +344,7 @@ def injection_case(directory, source="classic", n=2000, seed=1, velocity="zero",
 
 def test_random_injection_places_exactly_n_apart_and_clear_of_walls(tmp_path):
     case, log = injection_case(tmp_path / "a", n=2000)
-    cloud = fl.read_cloud(str(case), "1e-05")
+    cloud = readers.read_cloud(str(case), "1e-05")
     x = cloud["positions"]
     assert len(x) == 2000 and np.all(cloud["nParticle"] == 1)
     gap = np.sqrt(((x[:, None, :2] - x[None, :, :2]) ** 2).sum(-1))
@@ -365,14 +359,14 @@ def test_random_injection_places_exactly_n_apart_and_clear_of_walls(tmp_path):
     # Reproducible from the seed, and the seed matters
     again, _ = injection_case(tmp_path / "b", n=2000)
     other, _ = injection_case(tmp_path / "c", n=2000, seed=2)
-    np.testing.assert_array_equal(fl.read_cloud(str(again), "1e-05")["positions"], x)
-    assert not np.array_equal(fl.read_cloud(str(other), "1e-05")["positions"], x)
+    np.testing.assert_array_equal(readers.read_cloud(str(again), "1e-05")["positions"], x)
+    assert not np.array_equal(readers.read_cloud(str(other), "1e-05")["positions"], x)
 
 
 def test_random_injection_respects_periodic_images_and_fluid_velocity(tmp_path):
     case, _ = injection_case(tmp_path / "p", source="cyclic", n=2500, velocity="fluid",
                              fluid=(0.02, 0, 0))
-    cloud = fl.read_cloud(str(case), "1e-05")
+    cloud = readers.read_cloud(str(case), "1e-05")
     x = cloud["positions"]
     assert len(x) == 2500
     d = x[:, None, :2] - x[None, :, :2]
@@ -406,7 +400,7 @@ def test_overlapping_pairs_collide_if_approaching_and_are_left_if_not(tmp_path):
     # where each particle began the step it is collided in
     hdg.write_cloud(gas["directory"], x - U * 1e-5, U, D, 2200.0)
     hdg.run_case(gas["directory"])
-    cloud = fl.read_cloud(gas["directory"], "1e-05")
+    cloud = readers.read_cloud(gas["directory"], "1e-05")
     Uafter = cloud["U"][np.argsort(cloud["origId"])]
     np.testing.assert_allclose(Uafter, [[-0.01, 0, 0], [0.01, 0, 0], [-0.01, 0, 0],
                                         [0.01, 0, 0]], rtol=0, atol=1e-15)
@@ -434,7 +428,8 @@ def test_dpmfoam_runs_the_model(tmp_path):
     a, b = text.index("    collisionModel pairCollision;"), \
         text.index("    stochasticCollisionModel none;")
     props.write_text(text[:a] + "    collisionModel cohesiveHardSphere;\n"
-                     + cc.foam_dict({"cohesiveHardSphereCoeffs": cc.PAPER_COEFFS}, "    ")
+                     + foamfile.foam_dict({"cohesiveHardSphereCoeffs": materials.PAPER_COEFFS},
+                                          "    ")
                      + "\n\n" + text[b:])
     control = case / "system" / "controlDict"
     set_entry(str(control), "endTime", "0.001")
@@ -460,7 +455,7 @@ def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims):
     gas = hdg.make_case(str(tmp_path / "gas"), n=300 if dims == 2 else 200, phi=0.2,
                         u_scale=0.5, seed=4, delta_t=2e-5, end_time=2e-4,
                         write_interval=10, walls=True, dims=dims,
-                        coeffs=copy.deepcopy(cc.PAPER_COEFFS))
+                        coeffs=copy.deepcopy(materials.PAPER_COEFFS))
     control = os.path.join(gas["directory"], "system", "controlDict")
     with open(control, "a") as fh:
         fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n")
@@ -469,4 +464,4 @@ def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims):
     assert "tetPositions gives" not in log
     # the check ran: the debug switch's phase lines, one a step
     assert log.count("cohesiveHardSphere: ms gather") == 10
-    assert pc.read_collisions(gas["directory"])["collisions"][-1] > 50
+    assert readers.read_collisions(gas["directory"])["collisions"][-1] > 50

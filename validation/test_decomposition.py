@@ -40,9 +40,10 @@ import re
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
+from cohesivehs import materials, readers
+from cohesivehs.cases import gas as hdg
+from cohesivehs.run import mpirun, run_application
+
 from test_cloud import D, assert_agglomeration_books, counters, set_entry
 from test_parallel import assert_same_state, final_state
 
@@ -53,7 +54,7 @@ SEEDS = tuple(range(1, 9))
 # ------------------------------------------------------------------ helpers
 
 def dense_coeffs(e=0.5):
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs["e"] = e
     return coeffs
 
@@ -87,9 +88,9 @@ def books_report(gas, dat):
     lines = ["books of %s (N0 = %d):" % (gas["directory"], gas["n"]),
              "%12s %8s %8s %8s %12s %8s" % ("time", "cloud", "N0-agg", "column", "dm/m0",
                                             "wall/r")]
-    for name in fl.cloud_times(gas["directory"]):
-        cloud = fl.read_cloud(gas["directory"], name)
-        t = fl.time_value(name)
+    for name in readers.cloud_times(gas["directory"]):
+        cloud = readers.read_cloud(gas["directory"], name)
+        t = readers.time_value(name)
         row = dat[np.argmin(np.abs(dat[:, 0] - t))] if t > 0 and len(dat) else None
         mass = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
         clearance = float("nan")
@@ -117,8 +118,8 @@ def assert_books(gas, steps=None):
         # mass, parcels, nParticle, x and y in the box at every write
         assert_agglomeration_books(gas, dat)
         L = gas["L"]
-        for name in fl.cloud_times(gas["directory"]):
-            cloud = fl.read_cloud(gas["directory"], name)
+        for name in readers.cloud_times(gas["directory"]):
+            cloud = readers.read_cloud(gas["directory"], name)
             x = cloud["positions"]
             if gas.get("dims", 2) == 3:
                 assert np.all((x[:, 2] >= 0) & (x[:, 2] <= L)), "z outside the box at " + name
@@ -249,7 +250,7 @@ def wall_case(directory, spheres, steps, dt=0.5e-3, phi=0.002, cells=10):
     cells a side so that simple (2 1 1) cuts it at x = L/2; ``spheres``:
     (x - L/2, y, Ux, Uy) of each sphere of D; one write per step."""
     gas = hdg.make_case(str(directory), n=len(spheres), phi=phi, u_scale=0.01, seed=1,
-                        coeffs=copy.deepcopy(cc.PAPER_COEFFS), delta_t=dt,
+                        coeffs=copy.deepcopy(materials.PAPER_COEFFS), delta_t=dt,
                         end_time=steps * dt, write_interval=1, walls=True, cells=cells)
     L, z = gas["L"], gas["positions"][0, 2]
     s = np.asarray(spheres, float)
@@ -369,8 +370,8 @@ def test_wall_beyond_the_cyclic_patch_is_touched(tmp_path, ranks, sign):
     hdg.run_case(gas["directory"], ranks=ranks, n=(ranks, 1, 1))
     dat = assert_books(gas, steps=steps)
     assert dat[0, 5] == 1 and dat[-1, 5] == 1 and dat[-1, 1] == 0, dat
-    for k, name in enumerate(fl.cloud_times(gas["directory"])[1:], start=1):
-        cloud = fl.read_cloud(gas["directory"], name)
+    for k, name in enumerate(readers.cloud_times(gas["directory"])[1:], start=1):
+        cloud = readers.read_cloud(gas["directory"], name)
         assert len(cloud["d"]) == 1
         x, U = cloud["positions"][0], cloud["U"][0]
         assert x[1] >= 0.5 * D * (1 - 1e-9), (name, x)
@@ -438,8 +439,8 @@ def test_decomposed_restart_on_four_ranks_continues_the_same_counts(tmp_path):
     hdg.run_case(split["directory"], ranks=ranks, n=n)
     set_entry(control, "endTime", repr(steps * split["deltaT"]))
     set_entry(control, "startFrom", "latestTime")
-    hdg._run(split["directory"], hdg.mpirun(ranks) + [SOLVER, "-parallel"], SOLVER + ".restart")
-    hdg._run(split["directory"], ["reconstructPar", "-newTimes"], "reconstructPar.restart")
+    run_application(split["directory"], mpirun(ranks) + [SOLVER, "-parallel"], SOLVER + ".restart")
+    run_application(split["directory"], ["reconstructPar", "-newTimes"], "reconstructPar.restart")
     b = counters(split["directory"])
     assert b.shape == runs[0].shape
     np.testing.assert_array_equal(b[:, 1:], runs[0][:, 1:])

@@ -26,10 +26,13 @@ import sys
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
+from cohesivehs import calculator as cc
+from cohesivehs import materials
+from cohesivehs.theory import contact as rc
+from cohesivehs.theory import hard_sphere as hs
+
 import reference_hertz_dmt as ref
 import reference_law
-import resolvedContact as rc
 from test_law import (angular_momentum_before, angular_momentum_scale, assert_vec_close,
                       masses, momentum_after, random_pairs)
 
@@ -136,7 +139,7 @@ def test_critical_speed_of_quartz_below_hamaker_contacts(resolved_crit):
     """2.35 cm/s (validation/results) against hamakerContact's 5.22 cm/s."""
     v = cc.critical_speed_sweep(dmt(), PAIR.d1, PAIR.d2)[0]
     assert v == pytest.approx(0.02348, rel=1e-3)
-    assert cc.critical_speed(PAIR.d1, PAIR.d2) == pytest.approx(0.0522, rel=1e-3)
+    assert hs.critical_speed(PAIR.d1, PAIR.d2) == pytest.approx(0.0522, rel=1e-3)
 
 
 # ------------------------------------------------------- effective restitution
@@ -310,15 +313,15 @@ def test_tabor_parameter_reported_once_per_pair_type_and_warned():
         types = pair_types(log)
         assert len(types) == 2
         for (rEff, mu, _), (d1, d2) in zip(types, sizes):
-            assert rEff == pytest.approx(cc.effective_properties(d1, d2, 2200, 2200)[1],
+            assert rEff == pytest.approx(materials.effective_properties(d1, d2, 2200, 2200)[1],
                                          rel=1e-5)
-            assert mu == pytest.approx(cc.tabor_parameter(rEff, A, PAIR.E, PAIR.nu),
+            assert mu == pytest.approx(hs.tabor_parameter(rEff, A, PAIR.E, PAIR.nu),
                                        rel=1e-5)
             assert (mu > 0.1) == warned
         # A FOAM Warning from the law for each type outside the range
         assert log.count("hertzDMT::report") == (2 if warned else 0)
         assert log.count("outside DMT's range") == (2 if warned else 0)
-    assert cc.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu) == pytest.approx(1.02, abs=0.01)
+    assert hs.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu) == pytest.approx(1.02, abs=0.01)
 
 
 # ------------------------------------------------ the cloud, the regime map, the channel
@@ -326,7 +329,7 @@ def test_tabor_parameter_reported_once_per_pair_type_and_warned():
 def test_the_cloud_takes_hertz_dmt(tmp_path):
     """test_cloud.py's agglomerating gas with hertzDMT: the books kept, the
     law built once, each pair type's Tabor parameter logged once."""
-    import hard_disk_gas as hdg
+    from cohesivehs.cases import gas as hdg
     from test_cloud import D, assert_agglomeration_books, counters
     u = 0.03
     gas = hdg.make_case(str(tmp_path / "gas"), n=400, phi=0.25, u_scale=u, seed=3,
@@ -377,4 +380,4 @@ def test_coefficients_default_and_copy():
     del c["hertzDMTCoeffs"]["Dc"]
     (a,), (b,) = cc.run(c, [head_on(0.05)]), cc.run(before, [head_on(0.05)])
     assert a["Jnc"] == b["Jnc"]
-    assert cc.PAPER_COEFFS["cohesion"] == "hamakerContact"
+    assert materials.PAPER_COEFFS["cohesion"] == "hamakerContact"

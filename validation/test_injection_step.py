@@ -35,9 +35,8 @@ import shutil
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import hard_disk_gas as hdg
-import plotCollisions as pc
+from cohesivehs import foamfile, materials, readers
+from cohesivehs.cases import gas as hdg
 
 N = 1000
 STEP = 3.125e-6
@@ -47,7 +46,7 @@ FACTORS = (0.25, 1, 4, 16)
 
 def gas(directory, delta_t, injected):
     """The gas, written at t = 0 or injected then; cohesion none."""
-    coeffs = dict(cc.PAPER_COEFFS, cohesion="none")
+    coeffs = dict(materials.PAPER_COEFFS, cohesion="none")
     g = hdg.make_case(str(directory), n=N, phi=0.2, u_scale=0.05, seed=3,
                       delta_t=delta_t, end_time=END, write_interval=10 ** 6,
                       coeffs=coeffs, overwrite=True)
@@ -55,13 +54,13 @@ def gas(directory, delta_t, injected):
         shutil.rmtree(os.path.join(g["directory"], "0", "lagrangian"))
         shutil.rmtree(os.path.join(g["directory"], "0", "uniform"))
         with open(os.path.join(g["directory"], "constant", "injectionTable"), "w") as fh:
-            fh.write(hdg._BANNER % ("GlobalIOList<kinematicParcelInjectionData>", "constant",
-                                    "injectionTable"))
+            fh.write(foamfile.header("GlobalIOList<kinematicParcelInjectionData>", "constant",
+                                     "injectionTable") + "\n")
             fh.write("%d\n(\n" % N)
             for x, u in zip(g["positions"], g["U"]):
-                fh.write("%s %s %r %r %r\n" % (hdg._vec(x), hdg._vec(u), g["diameter"],
-                                                 g["density"], 1e-3))
-            fh.write(")\n" + hdg._FOOT)
+                fh.write("%s %s %r %r %r\n" % (foamfile.vector(x), foamfile.vector(u),
+                                                 g["diameter"], g["density"], 1e-3))
+            fh.write(")\n" + foamfile.FOOTER)
         props = os.path.join(g["directory"], "constant", "kinematicCloudProperties")
         with open(props) as fh:
             text = fh.read()
@@ -84,7 +83,7 @@ def gas(directory, delta_t, injected):
         with open(props, "w") as fh:
             fh.write(text)
     hdg.run_case(g["directory"])
-    return pc.read_collisions(g["directory"])
+    return readers.read_collisions(g["directory"])
 
 
 @pytest.fixture(scope="module")

@@ -7,21 +7,22 @@ import subprocess
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
+from cohesivehs import calculator as cc
+from cohesivehs import materials
 
 GOOD_PAIR = cc.pair_at_contact(10e-6, 10e-6, (1, 0, 0), (0.1, 0, 0), (0, 0, 0))
 
 
 def error_of(coeffs=None, pairs=None):
     with pytest.raises(cc.CalculatorError) as info:
-        cc.run(coeffs or cc.PAPER_COEFFS, pairs or [GOOD_PAIR])
+        cc.run(coeffs or materials.PAPER_COEFFS, pairs or [GOOD_PAIR])
     assert info.value.returncode == 1
     assert "FOAM FATAL" in info.value.stderr
     return " ".join(info.value.stderr.split())
 
 
 def changed(path, value):
-    c = copy.deepcopy(cc.PAPER_COEFFS)
+    c = copy.deepcopy(materials.PAPER_COEFFS)
     d = c
     for key in path[:-1]:
         d = d[key]
@@ -132,7 +133,7 @@ def test_pair_not_at_contact():
     msg = error_of(pairs=[GOOD_PAIR, p])
     assert "pairs[1]" in msg and "not in contact" in msg and "1e-6" in msg
     # Within the tolerance it is accepted
-    cc.run(cc.PAPER_COEFFS, [dict(GOOD_PAIR, x2=GOOD_PAIR["x2"] * (1 + 5e-7))])
+    cc.run(materials.PAPER_COEFFS, [dict(GOOD_PAIR, x2=GOOD_PAIR["x2"] * (1 + 5e-7))])
 
 
 def test_pair_not_approaching():
@@ -170,7 +171,7 @@ def test_missing_file_and_help():
 
 def test_output_is_one_json_line_per_pair_with_17_digits():
     pairs = [GOOD_PAIR, cc.pair_at_contact(10e-6, 10e-6, (1, 0, 0), (0.01, 0, 0), (0, 0, 0))]
-    text = cc.dictionary_text(cc.PAPER_COEFFS, pairs)
+    text = cc.dictionary_text(materials.PAPER_COEFFS, pairs)
     import tempfile
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "p.dict")

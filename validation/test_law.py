@@ -14,10 +14,13 @@ import math
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
+from cohesivehs import calculator as cc
+from cohesivehs import materials
+from cohesivehs.theory import hard_sphere as hs
+
 import reference_law as ref
 
-PAPER = cc.PAPER_COEFFS
+PAPER = materials.PAPER_COEFFS
 S45 = math.sqrt(0.5)
 
 
@@ -37,7 +40,7 @@ NO_COHESION = coeffs(cohesion="none")
 
 
 def masses(p):
-    return cc.sphere_mass(p["d1"], p["rho1"]), cc.sphere_mass(p["d2"], p["rho2"])
+    return materials.sphere_mass(p["d1"], p["rho1"]), materials.sphere_mass(p["d2"], p["rho2"])
 
 
 def inertias(p):
@@ -184,7 +187,7 @@ def test_classic_limit_head_on_restitution_is_e(e):
 def test_both_sides_of_the_slide_stick_boundary(Jnc):
     e, f, vn = 0.9, 0.15, 0.2
     d1, d2 = 12e-6, 8e-6
-    m1, m2 = cc.sphere_mass(d1, 2200), cc.sphere_mass(d2, 2200)
+    m1, m2 = materials.sphere_mass(d1, 2200), materials.sphere_mass(d2, 2200)
     mEff = m1 * m2 / (m1 + m2)
     # Eq. 9 with Eq. 7: slide when f(m*(1+e)vn + Jnc) < (2/7) m* |Gct0|
     boundary = 3.5 * f * ((1 + e) * vn + Jnc / mEff)
@@ -215,7 +218,7 @@ def test_cohesive_impulse_scales_as_approach_speed_to_minus_one_fifth():
     assert slope == pytest.approx(-0.2, abs=1e-12)
     # Eq. 31 with the paper's numbers: 0.238 = Ct/6 = 1.43/6
     h = PAPER["hamakerContactCoeffs"]
-    mEff, rEff = cc.effective_properties(d1, d2, 2200, 2200)
+    mEff, rEff = materials.effective_properties(d1, d2, 2200, 2200)
     EEff = h["E"] / (2 * (1 - h["nu"] ** 2))
     eq31 = (1.43 / 6) * (mEff**2 / (EEff**2 * speeds)) ** 0.2 * h["A"] * rEff**0.8 / 2e-10**2
     np.testing.assert_allclose(Jnc, eq31, rtol=1e-14)
@@ -240,7 +243,7 @@ def test_contact_time_coefficient_and_defaults():
 @pytest.mark.parametrize("d1,d2,expected", [(10e-6, 10e-6, 0.052), (15e-6, 10e-6, 0.047)])
 def test_critical_approach_speed_closed_form_against_sweep(d1, d2, expected):
     v_sweep, width = cc.critical_speed_sweep(coeffs(), d1, d2)
-    v_closed = cc.critical_speed(d1, d2)
+    v_closed = hs.critical_speed(d1, d2)
     assert width < 1e-7 * v_closed
     assert v_sweep == pytest.approx(v_closed, rel=1e-6)
     # model.md: about 5.2 cm/s for two 10 um spheres, 4.7 cm/s for Fig. 4's
@@ -296,7 +299,7 @@ def agglomerating_pairs(rng, count):
         d1, d2 = rng.uniform(5e-6, 30e-6, 2)
         n = rng.normal(size=3)
         n /= np.linalg.norm(n)
-        vn = rng.uniform(0.05, 0.9) * cc.critical_speed(d1, d2)
+        vn = rng.uniform(0.05, 0.9) * hs.critical_speed(d1, d2)
         U2 = rng.normal(size=3) * 0.1
         # Some tangential relative velocity too: without it t.G0 is zero up
         # to rounding and Eq. 21 an ill-conditioned tie when f = 0
@@ -318,7 +321,7 @@ def test_agglomerate_mass_volume_momentum_centre(inertia):
         M = m1 + m2
         # Volume: d^3 = d1^3 + d2^3; mass is then rho*volume for equal rho
         assert r["d"] ** 3 == pytest.approx(p["d1"] ** 3 + p["d2"] ** 3, rel=1e-14)
-        assert cc.sphere_mass(r["d"], 2200) == pytest.approx(M, rel=1e-14)
+        assert materials.sphere_mass(r["d"], 2200) == pytest.approx(M, rel=1e-14)
         assert_vec_close(M * r["U"], m1 * p["U1"] + m2 * p["U2"], 1e-13,
                          m1 * np.linalg.norm(p["U1"]) + m2 * np.linalg.norm(p["U2"]))
         a1 = 0.5 * (p["d1"] + p["d2"]) * m2 / M      # Eq. 24
@@ -354,7 +357,7 @@ def test_scalar_inertia_is_exact_in_2d_only():
         d1, d2 = rng.uniform(5e-6, 30e-6, 2)
         U2 = np.array([*rng.normal(size=2) * 0.1, 0])
         pairs.append(cc.pair_at_contact(
-            d1, d2, n, U2 + 0.3 * cc.critical_speed(d1, d2) * np.array(n), U2,
+            d1, d2, n, U2 + 0.3 * hs.critical_speed(d1, d2) * np.array(n), U2,
             omega1=(0, 0, rng.normal() * 500), omega2=(0, 0, rng.normal() * 500)))
     law = dict(tangentialCriterion="none")
     paper = cc.run(coeffs(agglomerateInertia="paper", **law), pairs)
@@ -407,7 +410,7 @@ def test_sliding_pair_never_passes_eq21_without_spin():
     rng = np.random.default_rng(8)
     pairs = []
     for _ in range(50):
-        vn = rng.uniform(0.05, 0.95) * cc.critical_speed(10e-6, 10e-6)
+        vn = rng.uniform(0.05, 0.95) * hs.critical_speed(10e-6, 10e-6)
         pairs.append(cc.pair_at_contact(10e-6, 10e-6, (1, 0, 0),
                                         (vn, rng.uniform(0.2, 2), 0), (0, 0, 0)))
     single = cc.run(coeffs(agglomeration="off"), pairs)

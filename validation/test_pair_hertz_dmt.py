@@ -41,19 +41,21 @@ import subprocess
 import numpy as np
 import pytest
 
-import benchmark as bm
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
+from cohesivehs import foamfile, readers
+from cohesivehs.benchmark import core
+from cohesivehs.cases import gas as hdg
+from cohesivehs.cases import models
+from cohesivehs.theory import contact as rc
+from cohesivehs.theory import hard_sphere as hs
+
 import reference_hertz_dmt as ref
-import resolvedContact as rc
 
 PAIR = rc.Pair()                # 10 um quartz at 70 GPa, e = 0.9, A = 1e-19 J
 D, RHO = PAIR.d1, PAIR.rho1
 MASS = RHO * math.pi * D**3 / 6
 INERTIA = 0.1 * MASS * D**2     # (2/5) m r^2
 MU = 0.15
-SOLVER = bm.SOLVER
+SOLVER = core.SOLVER
 NUMBER = r"([-\d.e+]+)"
 
 # Speeds over the critical one where the restitution is compared
@@ -92,7 +94,7 @@ def coeffs_block(steps, mu=MU, **changes):
     c = {"e": PAIR.e, "mu": mu, "A": PAIR.A, "Dc": PAIR.Dc,
          "collisionResolutionSteps": steps, "useEquivalentSize": "no"}
     c.update(changes)
-    body = "".join("            %s %s;\n" % (k, v if isinstance(v, str) else repr(float(v)))
+    body = "".join("            %s %s;\n" % (k, foamfile.foam_value(v))
                    for k, v in c.items() if v is not None)
     # No walls in the periodic box; a soft wall model that never sets the
     # sub-cycles
@@ -125,7 +127,7 @@ def pair_case(directory, v, vt=0.0, steps=80, mu=MU, cloud_steps=20, **changes):
     hdg.write_cloud(str(directory), x, U, D, RHO)
     props = os.path.join(str(directory), "constant", "kinematicCloudProperties")
     with open(props) as fh:
-        text = bm.with_contact_counter(fh.read())
+        text = models.with_contact_counter(fh.read())
     text = hdg.use_collision_model(str(directory), text, coeffs_block(steps, mu, **changes))
     with open(props, "w") as fh:
         fh.write(text)
@@ -135,14 +137,14 @@ def pair_case(directory, v, vt=0.0, steps=80, mu=MU, cloud_steps=20, **changes):
 
 def run_pair(case):
     """Run it; adds the final cloud (by origId), the contacts, the log."""
-    bm.run_case(case)
+    core.run_case(case)
     d = case["directory"]
     last = max((t for t in os.listdir(d) if re.fullmatch(r"[-+.\de]+", t) and t != "0"),
                key=float)
-    cloud = fl.read_cloud(d, last)
+    cloud = readers.read_cloud(d, last)
     order = np.argsort(cloud["origId"])
     case.update(x=cloud["positions"][order], U=cloud["U"][order],
-                L=cloud["angularMomentum"][order], contacts=bm.read_contacts(d))
+                L=cloud["angularMomentum"][order], contacts=readers.read_contacts(d))
     with open(os.path.join(d, "log." + SOLVER)) as fh:
         case["logText"] = fh.read()
     return case
@@ -212,12 +214,12 @@ def test_tabor_parameter_logged_with_a_warning_outside_dmt(head_on, tmp_path):
     assert len(found) == 1
     mu, r = (float(g) for g in found[0])
     assert r == pytest.approx(PAIR.rEff, rel=1e-12)
-    assert mu == pytest.approx(cc.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu, PAIR.Dc),
+    assert mu == pytest.approx(hs.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu, PAIR.Dc),
                                rel=1e-12)
     assert "outside DMT's range" in log
     weak = run_pair(pair_case(tmp_path / "weak", 0.1, A=1e-21))
     mu = float(re.findall(pattern, weak["logText"])[0][0])
-    assert mu == pytest.approx(cc.tabor_parameter(PAIR.rEff, 1e-21, PAIR.E, PAIR.nu, PAIR.Dc),
+    assert mu == pytest.approx(hs.tabor_parameter(PAIR.rEff, 1e-21, PAIR.E, PAIR.nu, PAIR.Dc),
                                rel=1e-12)
     assert mu < 0.1 and "outside DMT's range" not in weak["logText"]
 

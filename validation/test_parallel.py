@@ -18,10 +18,10 @@ import subprocess
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
-import kinetic_theory as kt
+from cohesivehs import materials, readers
+from cohesivehs.cases import gas as hdg
+from cohesivehs.theory import kinetic as kt
+
 from test_cloud import (D, agglomerating_gas, assert_agglomeration_books, counters, elastic_coeffs, gas_run, set_entry)
 
 RANKS = 2
@@ -48,9 +48,9 @@ def final_state(gas):
     """The parcels at the last write: rows of (d, x, y, Ux, Uy, omega_z),
     positions folded into the box, sorted."""
     directory = gas["directory"]
-    cloud = fl.read_cloud(directory, fl.cloud_times(directory)[-1])
+    cloud = readers.read_cloud(directory, readers.cloud_times(directory)[-1])
     x = cloud["positions"][:, :2] % gas["L"]
-    w = fl.angular_velocity(cloud)[:, 2]
+    w = readers.angular_velocity(cloud)[:, 2]
     rows = np.column_stack([cloud["d"], x, cloud["U"][:, :2], w])
     return rows[np.lexsort(rows.T[::-1])]
 
@@ -74,7 +74,7 @@ def serial_and_parallel(tmp_path, name, **pair):
 
 
 def cohesive_coeffs():
-    return copy.deepcopy(cc.PAPER_COEFFS)
+    return copy.deepcopy(materials.PAPER_COEFFS)
 
 
 def pair_across(L, at, u, offset=0.3):
@@ -118,8 +118,8 @@ def test_gas_collision_rate_on_two_ranks_is_serials_and_enskogs(tmp_path):
                                               gas["phi"])
         assert collisions > 4000
         assert rates[ranks] == pytest.approx(omega, rel=3 / math.sqrt(collisions) + 0.03)
-        for name in fl.cloud_times(gas["directory"]):
-            cloud = fl.read_cloud(gas["directory"], name)
+        for name in readers.cloud_times(gas["directory"]):
+            cloud = readers.read_cloud(gas["directory"], name)
             assert len(cloud["d"]) == gas["n"]
             energy = 0.5 * m * (cloud["U"] ** 2).sum()
             assert energy == pytest.approx(gas["n"] * m * 0.05**2, rel=1e-12)
@@ -158,7 +158,7 @@ def test_two_rank_runs_are_deterministic_and_restart_exactly(tmp_path):
     np.testing.assert_array_equal(runs[0][:, 1:], b[:, 1:])
     assert b[-1, 3] > 100
     # reconstructPar carries the counters the next run starts from
-    last = fl.cloud_times(split["directory"])[-1]
+    last = readers.cloud_times(split["directory"])[-1]
     props = os.path.join(split["directory"], last, "uniform", "lagrangian", "kinematicCloud",
                          "kinematicCloudOutputProperties")
     with open(props) as fh:

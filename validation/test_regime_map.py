@@ -5,7 +5,7 @@ import re
 import subprocess
 import sys
 
-import cohesive_collide as cc
+from cohesivehs.theory import hard_sphere as hs
 
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "scripts", "regimeMap.py")
 
@@ -17,7 +17,7 @@ def test_regime_map_prints_critical_speed_and_draws(tmp_path):
          "-o", str(png)], capture_output=True, text=True, check=True).stdout
     m = re.search(r"sweep ([\d.e+-]+) m/s .*closed form ([\d.e+-]+) m/s", out)
     sweep, closed = float(m.group(1)), float(m.group(2))
-    assert abs(closed - cc.critical_speed(15e-6, 10e-6)) <= 1e-8 * closed  # 9 digits printed
+    assert abs(closed - hs.critical_speed(15e-6, 10e-6)) <= 1e-8 * closed  # 9 digits printed
     assert abs(sweep - closed) <= 1e-6 * closed
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
 

@@ -14,8 +14,10 @@ import re
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import hard_disk_gas as hdg
+from cohesivehs import materials
+from cohesivehs.cases import gas as hdg
+from cohesivehs.theory import hard_sphere as hs
+
 from test_cloud import counters, set_entry
 
 SOLVER = "icoUncoupledKinematicParcelFoam"
@@ -45,7 +47,7 @@ def gas(directory, coeffs=None, rho_f=RHO_F, nu_f=NU_F, E=None, steps=100, n=400
     """The hard-disk gas with the paper's coefficients (or coeffs), the
     fluid's density and viscosity, and the particles' youngsModulus."""
     g = hdg.make_case(str(directory), n=n, phi=0.2, seed=2,
-                      coeffs=copy.deepcopy(coeffs or cc.PAPER_COEFFS),
+                      coeffs=copy.deepcopy(coeffs or materials.PAPER_COEFFS),
                       end_time=steps * 0.02 * 10e-6 / 0.05)
     props = os.path.join(g["directory"], "constant", "transportProperties")
     set_entry(props, "rhoInf", repr(rho_f))
@@ -79,15 +81,15 @@ def test_scene_numbers_against_hand_calculations(paper_gas):
         "massLoading": mass / (RHO_F * V),
         "relaxationTime": rho * d ** 2 / (18 * mu),
         "deltaTOverRelaxationTime": g["deltaT"] / (rho * d ** 2 / (18 * mu)),
-        "criticalSpeed": cc.critical_speed(d, d, rho, rho),
+        "criticalSpeed": hs.critical_speed(d, d, rho, rho),
         "maxShearRate": 0.0, "stokesNumber": 0.0, "shearApproachSpeed": 0.0,
     }
     for key, value in expected.items():
         assert scene[key] == pytest.approx(value, rel=1e-9, abs=1e-300), key
     # The Hamaker adhesion's Tabor parameter of an equal pair, r* = d/4
-    k = cc.PAPER_COEFFS["hamakerContactCoeffs"]
+    k = materials.PAPER_COEFFS["hamakerContactCoeffs"]
     w = k["A"] / (12 * math.pi * k["Dc"] ** 2)
-    E_star = cc.effective_modulus(k["E"], k["nu"])
+    E_star = materials.effective_modulus(k["E"], k["nu"])
     tabor = (0.25 * d * w ** 2 / (E_star ** 2 * k["Dc"] ** 3)) ** (1 / 3)
     assert scene["taborParameter"] == pytest.approx(tabor, rel=1e-9)
     assert scene["coupled"] == "false"
@@ -111,7 +113,7 @@ def test_measured_numbers_against_the_counters(paper_gas):
     v = measured["meanApproachSpeed"]
     assert 0.01 < v < 0.2
     m_eff, r_eff = 0.5 * g["mass"], 0.25 * g["diameter"]
-    E_star = cc.effective_modulus(7e10, 0.16)
+    E_star = materials.effective_modulus(7e10, 0.16)
     tc = 2.87 * (m_eff ** 2 / (E_star ** 2 * r_eff * v)) ** 0.2
     assert measured["contactTime"] == pytest.approx(tc, rel=1e-9)
     assert measured["contactOverFreeTime"] == pytest.approx(tc / measured["meanFreeTime"],
@@ -142,9 +144,9 @@ def test_warnings_exactly_at_their_thresholds(tmp_path, side):
     rho_f = mass / (0.1 * side * V)
     tau_p = probe["deltaT"] / (0.1 * side)
     nu_f = rho * d ** 2 / (18 * tau_p) / rho_f
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     k = coeffs["hamakerContactCoeffs"]
-    E_star = cc.effective_modulus(k["E"], k["nu"])
+    E_star = materials.effective_modulus(k["E"], k["nu"])
     # mu^3 = r* w^2/(E*^2 Dc^3), w = A/(12 pi Dc^2)
     w = math.sqrt((0.1 * side) ** 3 * E_star ** 2 * k["Dc"] ** 3 / (0.25 * d))
     k["A"] = w * 12 * math.pi * k["Dc"] ** 2
@@ -165,7 +167,7 @@ def test_contact_time_warning_follows_the_measured_ratio(tmp_path, E, warns):
     """A particle modulus of 1 kPa makes the Hertz contact last longer than
     a tenth of the mean free time: the end of the run warns that the hard
     sphere's instantaneous collisions do not hold; quartz does not."""
-    g = gas(tmp_path / "gas", E=E, steps=60, coeffs=dict(cc.PAPER_COEFFS, cohesion="none"))
+    g = gas(tmp_path / "gas", E=E, steps=60, coeffs=dict(materials.PAPER_COEFFS, cohesion="none"))
     _, measured = read_scene(g["directory"])
     assert (measured["contactOverFreeTime"] > 0.1) == warns
     assert ("contacts overlap in time" in log_of(g["directory"])) == warns

@@ -21,18 +21,20 @@ import math
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
+from cohesivehs import calculator as cc
+from cohesivehs import foamfile, materials
+
 import reference_scheduler as ref
 
 APP = "Test-stepCollisions"
-D = 10e-6          # mean diameter [m]
-RHO = 2200.0
+D = materials.D    # mean diameter [m]
+RHO = materials.RHO
 
 
 # ---- scenes -------------------------------------------------------------------
 
 def coefficients(**changes):
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs.update(changes)
     return coeffs
 
@@ -150,10 +152,10 @@ def run_app(sc, candidates=False):
                     key="(%d %d)" % tuple(s["key"])) for s in sc["spheres"]]
     text = "\n".join([
         "deltaT %r;" % sc["deltaT"],
-        cc.foam_dict({"cohesiveHardSphereCoeffs": sc["coeffs"]}),
-        cc.foam_list("spheres", spheres),
-        cc.foam_list("images", images(sc)),
-        cc.foam_list("walls", [polygon(w) for w in sc["walls"]]),
+        foamfile.foam_dict({"cohesiveHardSphereCoeffs": sc["coeffs"]}),
+        foamfile.foam_list("spheres", spheres),
+        foamfile.foam_list("images", images(sc)),
+        foamfile.foam_list("walls", [polygon(w) for w in sc["walls"]]),
     ]) + "\n"
     out = cc.run_text(text, app=APP, options=["-candidates"] if candidates else [])
     return dict(events=[r for r in out if "event" in r],
@@ -385,7 +387,7 @@ def test_wall_face_widened_by_the_radius():
      "images ({ index 1; shift (1 0 0); });", ["index = 1", "images/0"]),
 ])
 def test_bad_scene_stops_naming_the_entry(entry, words):
-    text = "deltaT 1e-4;\n" + cc.foam_dict({"cohesiveHardSphereCoeffs": coefficients()}) \
+    text = "deltaT 1e-4;\n" + foamfile.foam_dict({"cohesiveHardSphereCoeffs": coefficients()}) \
         + "\n" + entry + "\n"
     with pytest.raises(cc.CalculatorError) as info:
         cc.run_text(text, app=APP)

@@ -10,15 +10,20 @@ every speed; halving the step moves e_eff by less than 1e-4; the calculator's
 numbers (17 digits) to 1e-9 relative.
 """
 import csv
+import os
 import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import resolvedContact as rc
+from cohesivehs import calculator as cc
+from cohesivehs.theory import contact as rc
+from cohesivehs.theory import hard_sphere as hs
 
 PAIR = rc.Pair()
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "scripts", "resolvedContact.py")
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +101,7 @@ def test_adhesion_sticks_below_critical_and_rises_above(alpha, v_crit):
 def test_hard_sphere_curve_follows_closed_form_critical_speed():
     """Head-on, Eq. 20 decides, and the bounces have e_eff = e - Jn,c/(m* v)
     = e (1 - (v_crit/v)^(6/5)) since Jn,c ~ v^(-1/5) equals m* e v_crit there."""
-    v_crit = cc.critical_speed(PAIR.d1, PAIR.d2, PAIR.rho1, PAIR.rho2, PAIR.coeffs())
+    v_crit = hs.critical_speed(PAIR.d1, PAIR.d2, PAIR.rho1, PAIR.rho2, PAIR.coeffs())
     speeds = np.concatenate([np.logspace(-3, 0, 13), [0.999 * v_crit, 1.001 * v_crit]])
     for v, (outcome, e_eff) in zip(speeds, rc.hard_sphere_curve(PAIR, speeds)):
         if v < v_crit:
@@ -107,8 +112,9 @@ def test_hard_sphere_curve_follows_closed_form_critical_speed():
                                           rel=1e-9, abs=1e-12)
 
 
-def test_script_writes_table_and_plot(tmp_path, capsys):
-    assert rc.main(["--out", str(tmp_path), "--points", "4"]) == 0
+def test_script_writes_table_and_plot(tmp_path):
+    out = subprocess.run([sys.executable, SCRIPT, "--out", str(tmp_path), "--points", "4"],
+                         capture_output=True, text=True, check=True).stdout
     with open(tmp_path / "singleContact.csv") as fh:
         rows = list(csv.DictReader(fh))
     assert [float(r["v"]) for r in rows] == pytest.approx([1e-3, 1e-2, 1e-1, 1.0])
@@ -121,8 +127,7 @@ def test_script_writes_table_and_plot(tmp_path, capsys):
         assert abs(float(r["e_eff_hertzDMT"]) - float(r["e_eff_resolved"])) < 1e-4
     png = tmp_path / "singleContact.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
-    out = capsys.readouterr().out
     m = re.search(r"resolved ([\d.e+-]+) m/s, hard sphere ([\d.e+-]+) m/s", out)
-    assert float(m.group(2)) == pytest.approx(cc.critical_speed(PAIR.d1, PAIR.d2),
+    assert float(m.group(2)) == pytest.approx(hs.critical_speed(PAIR.d1, PAIR.d2),
                                               rel=1e-3)  # 4 digits printed
     assert float(m.group(1)) < float(m.group(2))

@@ -18,21 +18,23 @@ import subprocess
 import numpy as np
 import pytest
 
-import cohesive_collide as cc
-import foam_lagrangian as fl
-import hard_disk_gas as hdg
+from cohesivehs import calculator as cc
+from cohesivehs import foamfile, materials, readers
+from cohesivehs.cases import gas as hdg
+from cohesivehs.theory import hard_sphere as hs
+
 import reference_law as ref
 from test_cloud import D, TUTORIAL, set_entry, spheres_of
 from test_decomposition import assert_books
 from test_parallel import assert_same_state, final_state
 
-WALLS = cc.WALL_COEFFS
-MATERIAL = cc.PARTICLE_MATERIAL
+WALLS = materials.WALL_COEFFS
+MATERIAL = materials.PARTICLE_MATERIAL
 DOWN = (0.0, -1.0, 0.0)     # outward normal of a wall below
 
 
 def pair_coeffs(walls=WALLS, **changes):
-    c = copy.deepcopy(cc.PAPER_COEFFS)
+    c = copy.deepcopy(materials.PAPER_COEFFS)
     c.update(changes)
     c["walls"] = copy.deepcopy(walls)
     return c
@@ -70,7 +72,7 @@ def test_head_on_rebound_with_a_constant_cohesive_impulse():
     """U'n = -e un + Jnc/m (Eq. 4 with m* = m)."""
     Jnc = 1e-13
     walls = walls_with(cohesion="constantImpulse", Jnc=Jnc)
-    m = cc.sphere_mass(10e-6, 2200)
+    m = materials.sphere_mass(10e-6, 2200)
     r = one(walls, cc.wall_hit(10e-6, DOWN, (0, -0.2, 0)))
     assert r["outcome"] == "bounce"
     np.testing.assert_allclose(r["U"][1], 0.8 * 0.2 - Jnc / m, rtol=1e-13)
@@ -82,7 +84,7 @@ def test_critical_wall_sticking_speed_is_the_pair_formula_with_m_and_r(d):
     """Head-on (no slip: Eq. 20 alone decides): captured below the pair's
     closed form with m* = m, r* = r, the sphere-plane force A r/(6 Dc^2)
     and E* of particle against wall; bounced above."""
-    v = cc.wall_critical_speed(d, 2200)
+    v = hs.wall_critical_speed(d, 2200)
     hits = [cc.wall_hit(d, DOWN, (0, -s * v, 0)) for s in (1 - 1e-6, 1 + 1e-6)]
     below, above = cc.run_walls(pair_coeffs(), hits)
     assert below["outcome"] == "captured" and above["outcome"] == "bounce"
@@ -94,7 +96,7 @@ def test_critical_wall_sticking_speed_is_the_pair_formula_with_m_and_r(d):
     coeffs["hamakerContactCoeffs"]["E"] = soft["youngsModulus"]
     r = cc.run_walls(coeffs, hits[1:], material=soft)[0]
     assert r["outcome"] == "captured"
-    assert cc.wall_critical_speed(d, 2200, material=soft) > (1 + 1e-6) * v
+    assert hs.wall_critical_speed(d, 2200, material=soft) > (1 + 1e-6) * v
 
 
 def crowe(u, v, omega, r, e, f):
@@ -168,7 +170,7 @@ def test_patch_override_replaces_the_walls_coefficients():
     walls = walls_with(patches={"lowerWall": {"e": 0.5}})
     hit = cc.wall_hit(10e-6, DOWN, (0, -1.0, 0))
     plain, lower = cc.run_walls(pair_coeffs(walls), [hit, dict(hit, patch="lowerWall")])
-    m = cc.sphere_mass(10e-6, 2200)
+    m = materials.sphere_mass(10e-6, 2200)
     assert plain["Jna"] == pytest.approx(-m * 1.8, rel=1e-14)
     assert lower["Jna"] == pytest.approx(-m * 1.5, rel=1e-14)
 
@@ -246,7 +248,7 @@ def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardS
     text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
     text = text.replace("cohesion             none;",
                         "cohesion             none;\n        walls\n        {\n"
-                        + cc.foam_dict(walls, "            ") + "\n        }")
+                        + foamfile.foam_dict(walls, "            ") + "\n        }")
     text = text.replace("patchInteractionModel standardWallInteraction;",
                         "patchInteractionModel %s;" % interaction)
     with open(props, "w") as fh:
@@ -305,7 +307,7 @@ def test_cloud_wall_hit_is_independent_of_the_step(tmp_path, scene):
         dt = k * R1 / un
         case = wall_case(str(tmp_path / ("k%g" % k)), U, y0, dt, end)
         run_case(case)
-        Us, omegas, xs = spheres_of(fl.read_cloud(case, "%g" % end))
+        Us, omegas, xs = spheres_of(readers.read_cloud(case, "%g" % end))
         dat = collisions_dat(case)
         ends.append((Us[0], omegas[0], xs[0], dat["wallCollisions"],
                      dat["wallCaptures"]))
@@ -428,7 +430,7 @@ def rough_wall_gas(directory, steps, dt):
     spheres = [(-150e-6, 30e-6, 0.03, -0.04), (-60e-6, 20e-6, 0.02, -0.05),
                (80e-6, 25e-6, 0.01, -0.06), (160e-6, 40e-6, 0.03, -0.03),
                (-100e-6, -30e-6, 0.02, 0.05), (120e-6, -25e-6, -0.01, 0.04)]
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs["walls"] = walls_with(roughness=5, seed="3")
     gas = hdg.make_case(str(directory), n=len(spheres), phi=0.002, u_scale=0.01, seed=1,
                         coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
@@ -484,7 +486,7 @@ def deposit_gas(directory, steps, dt, x0=None):
     within steps of 0.5 ms, none at their ends). x0:
     where A touches (default the box's middle, the processor boundary of
     simple (2 1 1))."""
-    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs.update(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": JNC})
     coeffs["walls"] = walls_with(deposition="on")
     gas = hdg.make_case(str(directory), n=3, phi=0.002, u_scale=0.01, seed=1,
@@ -529,7 +531,7 @@ def assert_deposit_run(gas, end):
     np.testing.assert_allclose(got[:, 1:], gas["expected_deposits"][:, 1:], rtol=0,
                                atol=1e-9 * gas["L"])
     np.testing.assert_allclose([row[5] for row in rows], D, rtol=1e-14)
-    cloud = fl.read_cloud(gas["directory"], fl.cloud_times(gas["directory"])[-1])
+    cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
     assert len(cloud["d"]) == 1
     m = gas["mass"]
     uB = 0.9 * 0.07 - JNC / m

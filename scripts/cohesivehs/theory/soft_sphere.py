@@ -29,14 +29,15 @@ import math
 
 import numpy as np
 
+from ..materials import D, NU, RHO, effective_modulus, sphere_mass
+
 # The exponent b of the normal spring: Hertz
 B_HERTZ = 1.5
 
 
 def reduced(d1, d2, rho1, rho2):
     """Reduced mass and the R of PairSpringSliderDashpot."""
-    m1 = rho1 * math.pi * d1 ** 3 / 6
-    m2 = rho2 * math.pi * d2 ** 3 / 6
+    m1, m2 = sphere_mass(d1, rho1), sphere_mass(d2, rho2)
     return m1 * m2 / (m1 + m2), 0.5 * d1 * d2 / (d1 + d2)
 
 
@@ -53,7 +54,7 @@ def head_on(v0, E, nu, d, rho, alpha, gamma, steps_per_contact=4000):
     separation speed of those that left (nan for stuck)."""
     v0 = np.atleast_1d(np.asarray(v0, float))
     M, R = reduced(d, d, rho, rho)
-    Es = E / (2 * (1 - nu ** 2))
+    Es = effective_modulus(E, nu)
     kN = 4.0 / 3.0 * math.sqrt(R) * Es
     r = d / 2
     # Hertz contact duration 2.87 (M^2 / (R Es^2 v))^(1/5), per pair
@@ -97,7 +98,7 @@ def head_on(v0, E, nu, d, rho, alpha, gamma, steps_per_contact=4000):
     raise RuntimeError("head-on contacts neither left nor were trapped")
 
 
-def alpha_for_restitution(e, E=1e6, nu=0.16, d=10e-6, rho=2200.0):
+def alpha_for_restitution(e, E=1e6, nu=NU, d=D, rho=RHO):
     """The damping alpha of pairSpringSliderDashpot that gives the normal
     restitution e without cohesion (e does not depend on speed with b = 3/2
     and the delta^(1/4) damping; found by bisection, to 1e-6 in e)."""

@@ -27,47 +27,33 @@ cohesiveHardSphere undoes the second move, which other collision models
 do not, and KinematicLookupTableInjection spreads its parcels over the
 injection interval.)
 
-    import hard_disk_gas as hdg
-    gas = hdg.make_case("/tmp/gas", n=400, phi=0.2, seed=1)
-    hdg.run_case(gas["directory"])        # blockMesh + the solver
+    from cohesivehs.cases import gas
+    g = gas.make_case("/tmp/gas", n=400, phi=0.2, seed=1)
+    gas.run_case(g["directory"])        # blockMesh + the solver
 
-Run as a script for the same from the shell (--help). run_case needs the
-OpenFOAM environment (source scripts/env.sh).
+gas_case() makes the benchmark's gas: of any size (tiles of a base gas),
+with collisionModel none, cohesiveHardSphere, or pairCollision (the soft
+sphere or pairModel hertzDMT). scripts/hardDiskGas.py makes a gas from the
+shell (--help). run_case needs the OpenFOAM environment (source
+scripts/env.sh).
 """
 
-import argparse
 import math
 import os
 import re
 import shutil
-import subprocess
-import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-TEMPLATE = os.path.join(HERE, "cases", "hardDiskGas")
+from .. import TOP
+from ..foamfile import FOOTER, exact, header, replace_entries, set_entries, vector
+from ..materials import D, E, RHO
+from ..run import mpirun, run_application
+from .models import (E_SOFT, hard_coeffs, hertz_dmt_block, soft_block, use_cohesive_hard_sphere,
+                     use_collision_model, with_contact_counter, with_young)
+
+TEMPLATE = os.path.join(TOP, "validation", "cases", "hardDiskGas")
 CLOUD = "kinematicCloud"
-
-_BANNER = r"""/*--------------------------------*- C++ -*----------------------------------*\
-| =========                 |                                                 |
-| \\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox           |
-|  \\    /   O peration     | Version:  v1912                                 |
-|   \\  /    A nd           | Website:  www.openfoam.com                      |
-|    \\/     M anipulation  |                                                 |
-\*---------------------------------------------------------------------------*/
-FoamFile
-{
-    version     2.0;
-    format      ascii;
-    class       %s;
-    location    "%s";
-    object      %s;
-}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-"""
-_FOOT = "\n// ************************************************************************* //\n"
 
 
 class GasError(ValueError):
@@ -161,42 +147,17 @@ def maxwell_velocities(n, u_scale, rng, exact=True, dims=2):
     return u
 
 
-def _set_entries(path, values):
-    """Rewrite the top-level ``key value;`` lines of a dictionary file."""
-    with open(path) as fh:
-        text = fh.read()
-    for key, value in values.items():
-        text, count = re.subn(
-            r"(?m)^(%s\s+)[^;\n]*;" % re.escape(key),
-            lambda m: m.group(1) + value + ";",
-            text,
-        )
-        if count != 1:
-            raise RuntimeError("%s: expected one '%s' entry, found %d" % (path, key, count))
-    with open(path, "w") as fh:
-        fh.write(text)
-
-
-def _num(x):
-    """A float in full (round-trip) precision."""
-    return repr(float(x))
-
-
-def _vec(v):
-    return "(%s %s %s)" % tuple(_num(x) for x in v)
-
-
 def _write_list(case, name, cls, items):
     """Write 0/lagrangian/<cloud>/<name>, one item string per line."""
     loc = os.path.join("0", "lagrangian", CLOUD)
     path = os.path.join(case, loc, name)
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as fh:
-        fh.write(_BANNER % (cls, loc, name))
+        fh.write(header(cls, loc, name) + "\n")
         fh.write("%d\n(\n" % len(items))
         for item in items:
             fh.write(item + "\n")
-        fh.write(")\n" + _FOOT)
+        fh.write(")\n" + FOOTER)
 
 
 def write_cloud(case, positions, U, d, rho, angular_momentum=None):
@@ -217,21 +178,21 @@ def write_cloud(case, positions, U, d, rho, angular_momentum=None):
     zero_v = ["(0 0 0)"] * n
     empty = ["0()"] * n
     _write_list(case, "positions", "Cloud<basicKinematicCollidingParcel>",
-                ["%s -1" % _vec(p) for p in positions])
+                ["%s -1" % vector(p) for p in positions])
     _write_list(case, "origProcId", "labelField", ["0"] * n)
     _write_list(case, "origId", "labelField", [str(i) for i in range(n)])
     _write_list(case, "active", "labelField", ["1"] * n)
     _write_list(case, "typeId", "labelField", ["-1"] * n)
     _write_list(case, "nParticle", "scalarField", ["1"] * n)
-    _write_list(case, "d", "scalarField", [_num(x) for x in d])
+    _write_list(case, "d", "scalarField", [exact(x) for x in d])
     _write_list(case, "dTarget", "scalarField", ["0"] * n)
-    _write_list(case, "U", "vectorField", [_vec(u) for u in U])
-    _write_list(case, "rho", "scalarField", [_num(x) for x in rho])
+    _write_list(case, "U", "vectorField", [vector(u) for u in U])
+    _write_list(case, "rho", "scalarField", [exact(x) for x in rho])
     _write_list(case, "age", "scalarField", ["0"] * n)
     _write_list(case, "tTurb", "scalarField", ["0"] * n)
     _write_list(case, "UTurb", "vectorField", zero_v)
     _write_list(case, "f", "vectorField", zero_v)
-    _write_list(case, "angularMomentum", "vectorField", [_vec(a) for a in am])
+    _write_list(case, "angularMomentum", "vectorField", [vector(a) for a in am])
     _write_list(case, "torque", "vectorField", zero_v)
     for name in ("collisionRecordsPairAccessed", "collisionRecordsPairOrigProcOfOther",
                  "collisionRecordsPairOrigIdOfOther", "collisionRecordsWallAccessed"):
@@ -243,40 +204,10 @@ def write_cloud(case, positions, U, d, rho, angular_momentum=None):
     loc = os.path.join("0", "uniform", "lagrangian", CLOUD)
     os.makedirs(os.path.join(case, loc), exist_ok=True)
     with open(os.path.join(case, loc, "cloudProperties"), "w") as fh:
-        fh.write(_BANNER % ("dictionary", loc, "cloudProperties"))
+        fh.write(header("dictionary", loc, "cloudProperties") + "\n")
         fh.write("geometry        positions;\n\nprocessor0\n{\n"
                  "    particleCount   %d;\n}\n" % n)
-        fh.write(_FOOT)
-
-
-def use_collision_model(directory, cloud_properties, block):
-    """Replace the line 'collisionModel none;' of the kinematicCloudProperties
-    text by ``block`` (a collisionModel line and its coefficients) and load
-    the library in system/controlDict; returns the new text."""
-    text, count = re.subn(r"(?m)^\s*collisionModel\s+none;\n", "    " + block,
-                          cloud_properties)
-    if count != 1:
-        raise RuntimeError("no 'collisionModel none;' line to replace")
-    control = os.path.join(directory, "system", "controlDict")
-    with open(control) as fh:
-        ctext = fh.read()
-    ctext, count = re.subn(r'(?m)^//\s*libs\s+\("libcohesiveHardSphere.so"\);',
-                           'libs            ("libcohesiveHardSphere.so");', ctext)
-    if count != 1:
-        raise RuntimeError("no commented libs line in %s" % control)
-    with open(control, "w") as fh:
-        fh.write(ctext)
-    return text
-
-
-def use_cohesive_hard_sphere(directory, cloud_properties, coeffs):
-    """Switch a case to collisionModel cohesiveHardSphere with the given
-    coefficients: returns the new kinematicCloudProperties text and loads
-    the library in system/controlDict."""
-    import cohesive_collide as cc
-    block = "collisionModel cohesiveHardSphere;\n" + cc.foam_dict(
-        {"cohesiveHardSphereCoeffs": coeffs}, "    ") + "\n"
-    return use_collision_model(directory, cloud_properties, block)
+        fh.write(FOOTER)
 
 
 def _patch_block(text, name):
@@ -334,7 +265,7 @@ def _rewrite_mesh(directory, walls, dims, L, cells):
                 "%s    transform       translational;\n%s    separationVector (0 0 %s);\n"
                 "%s    faces           (%s);\n%s}"
                 % (ind, name, ind, ind, ind, other, ind, ind,
-                   _num(L) if not sign else _num(-L), ind, face, ind))
+                   exact(L) if not sign else exact(-L), ind, face, ind))
         text = text[:m.start()] + "\n".join(pair) + text[m.end():]
         m = _patch_block(utext, "frontAndBack")
         ind = m.group(1)
@@ -347,7 +278,7 @@ def _rewrite_mesh(directory, walls, dims, L, cells):
         fh.write(utext)
 
 
-def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
+def make_case(directory, n=400, diameter=D, density=RHO, phi=0.2,
               u_scale=0.05, seed=0, end_time=None, delta_t=None,
               write_interval=None, cells=None, omega_scale=0.0, min_gap=0.0,
               exact_temperature=True, overwrite=False, template=TEMPLATE,
@@ -433,22 +364,20 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
             omega = rng.normal(0.0, omega_scale, size=(n, 3))
     angular_momentum = 0.1 * mass * diameter ** 2 * omega
 
-    _set_entries(os.path.join(directory, "system", "blockMeshDict"), {
-        "Lx": _num(L), "Ly": _num(L), "Lz": _num(lz),
-        "nx": str(cells), "ny": str(cells), "mLx": _num(-L), "mLy": _num(-L),
+    set_entries(os.path.join(directory, "system", "blockMeshDict"), {
+        "Lx": exact(L), "Ly": exact(L), "Lz": exact(lz),
+        "nx": str(cells), "ny": str(cells), "mLx": exact(-L), "mLy": exact(-L),
     })
     if walls or dims == 3:
         _rewrite_mesh(directory, walls, dims, L, cells)
-    _set_entries(os.path.join(directory, "system", "controlDict"), {
-        "endTime": _num(end_time), "deltaT": _num(delta_t),
+    set_entries(os.path.join(directory, "system", "controlDict"), {
+        "endTime": exact(end_time), "deltaT": exact(delta_t),
         "writeInterval": str(int(write_interval)),
     })
     props = os.path.join(directory, "constant", "kinematicCloudProperties")
     with open(props) as fh:
         text = fh.read()
-    text, count = re.subn(r"(?m)^(\s*rho0\s+)[^;]*;", lambda m: m.group(1) + _num(density) + ";", text)
-    if count != 1:
-        raise RuntimeError("%s: no rho0 entry" % props)
+    text = replace_entries(text, {"rho0": exact(density)}, indented=True, where=props)
     if coeffs is not None:
         text = use_cohesive_hard_sphere(directory, text, coeffs)
     with open(props, "w") as fh:
@@ -509,39 +438,22 @@ def decompose(directory, ranks, method="simple", n=None, cell_ranks=None):
             raise GasError("cell_ranks must use every rank 0..%d" % (ranks - 1))
         loc = "constant"
         with open(os.path.join(directory, loc, "cellDecomposition"), "w") as fh:
-            fh.write(_BANNER % ("labelList", loc, "cellDecomposition"))
+            fh.write(header("labelList", loc, "cellDecomposition") + "\n")
             fh.write("%d\n(\n%s\n)\n" % (len(cell_ranks),
                                            "\n".join(str(r) for r in cell_ranks)))
-            fh.write(_FOOT)
+            fh.write(FOOTER)
         lines += ["coeffs", "{", '    dataFile "cellDecomposition";', "}"]
     with open(os.path.join(directory, "system", "decomposeParDict"), "w") as fh:
-        fh.write(_BANNER % ("dictionary", "system", "decomposeParDict"))
+        fh.write(header("dictionary", "system", "decomposeParDict") + "\n")
         fh.write("\n".join(lines) + "\n")
-        fh.write(_FOOT)
-    _run(directory, ["decomposePar", "-force"], "decomposePar")
+        fh.write(FOOTER)
+    run_application(directory, ["decomposePar", "-force"], "decomposePar")
     # decomposePar writes the processors' clouds as barycentric coordinates
     # but copies the cloudProperties that announced global positions
     for proc in range(ranks):
         props = os.path.join(directory, "processor%d" % proc, "0", "uniform",
                              "lagrangian", "kinematicCloud", "cloudProperties")
-        _set_entries(props, {"geometry": "coordinates"})
-
-
-def _run(directory, command, name, timeout=600):
-    log = os.path.join(directory, "log." + name)
-    with open(log, "w") as fh:
-        rc = subprocess.call(command + ["-case", directory], stdout=fh,
-                             stderr=subprocess.STDOUT, timeout=timeout)
-    if rc != 0:
-        with open(log) as fh:
-            tail = "".join(fh.readlines()[-30:])
-        raise RuntimeError("%s failed (exit %d) in %s:\n%s" % (name, rc, directory, tail))
-
-
-def mpirun(ranks):
-    """The mpirun command line for ``ranks`` processes (oversubscribing a
-    machine of fewer cores is allowed)."""
-    return ["mpirun", "--oversubscribe", "-np", str(ranks)]
+        set_entries(props, {"geometry": "coordinates"})
 
 
 def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, ranks=1,
@@ -553,51 +465,66 @@ def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, r
     Needs the OpenFOAM environment (source scripts/env.sh). Raises
     RuntimeError, with the log's tail, when an application fails.
     """
-    _run(directory, ["blockMesh"], "blockMesh", timeout)
+    run_application(directory, ["blockMesh"], "blockMesh", timeout)
     if ranks == 1:
-        _run(directory, [solver], solver, timeout)
+        run_application(directory, [solver], solver, timeout)
         return
     decompose(directory, ranks, method, n, cell_ranks)
-    _run(directory, mpirun(ranks) + [solver, "-parallel"], solver, timeout)
-    _run(directory, ["reconstructPar"], "reconstructPar", timeout)
+    run_application(directory, mpirun(ranks) + [solver, "-parallel"], solver, timeout)
+    run_application(directory, ["reconstructPar"], "reconstructPar", timeout)
 
 
-def main(argv=None):
-    """Command line: write (and with --run, run) a hard-disk gas case."""
-    p = argparse.ArgumentParser(description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("directory")
-    p.add_argument("--n", type=int, default=400)
-    p.add_argument("--diameter", type=float, default=10e-6)
-    p.add_argument("--density", type=float, default=2200.0)
-    p.add_argument("--phi", type=float, default=0.2)
-    p.add_argument("--u-scale", type=float, default=0.05)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--end-time", type=float, default=None)
-    p.add_argument("--delta-t", type=float, default=None)
-    p.add_argument("--write-interval", type=int, default=None, help="in time steps")
-    p.add_argument("--cells", type=int, default=None, help="cells per side")
-    p.add_argument("--walls", action="store_true", help="walls at the y-ends")
-    p.add_argument("--dims", type=int, default=2, choices=(2, 3))
-    p.add_argument("--overwrite", action="store_true")
-    p.add_argument("--run", action="store_true", help="run blockMesh and the solver")
-    a = p.parse_args(argv)
-    try:
-        gas = make_case(a.directory, n=a.n, diameter=a.diameter, density=a.density,
-                        phi=a.phi, u_scale=a.u_scale, seed=a.seed, end_time=a.end_time,
-                        delta_t=a.delta_t, write_interval=a.write_interval,
-                        cells=a.cells, overwrite=a.overwrite, walls=a.walls,
-                        dims=a.dims)
-    except GasError as err:
-        print("hard_disk_gas.py: error: %s" % err, file=sys.stderr)
-        return 2
-    print("%s: N = %d, L = %.6g m, %s cells, deltaT = %.6g s, endTime = %.6g s"
-          % (gas["directory"], gas["n"], gas["L"],
-             " x ".join([str(gas["cells"])] * gas["dims"]), gas["deltaT"], gas["endTime"]))
-    if a.run:
-        run_case(a.directory)
-    return 0
+def tiles(count):
+    """Near-square factors (tx, ty), tx >= ty, of a tile count."""
+    ty = max(k for k in range(1, int(math.isqrt(count)) + 1) if count % k == 0)
+    return count // ty, ty
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=None,
+             phi=0.2, u_scale=0.05, seed=1, base=2000, coeffs=None, soft=None,
+             young=E):
+    """The periodic hard-disk gas (validation/hard_disk_gas.py) of n particles,
+    the channel's spheres, at area fraction phi. Above ``base`` particles the
+    box is a tx x ty tiling of the base box's random positions (apart
+    across the tiles' faces, as the base box is periodic) with velocities
+    drawn anew for all, so that the number density and the statistics are
+    those of the base gas. ``model``: none, cohesiveHardSphere (``coeffs``,
+    default the channel's with cohesion), pairCollision (calibrated,
+    ``resolution``; ``soft`` a dict of alpha/gamma to override) or
+    pairHertzDMT (pairCollision with pairModel hertzDMT at Young's modulus
+    ``young``, the adhesion rescaled to keep its critical speed)."""
+    base = min(base, n)
+    if n % base:
+        raise ValueError("n = %d is not a multiple of %d" % (n, base))
+    delta_t = delta_t or 0.02 * D / u_scale
+    gas = make_case(directory, n=base, diameter=D, density=RHO, phi=phi,
+                        u_scale=u_scale, seed=seed, delta_t=delta_t,
+                        end_time=steps * delta_t, write_interval=steps, overwrite=True)
+    tx, ty = tiles(n // base)
+    if n > base:
+        L, cells = gas["L"], gas["cells"]
+        shift = np.array([[i * L, j * L, 0.0] for j in range(ty) for i in range(tx)])
+        positions = (gas["positions"][None, :, :] + shift[:, None, :]).reshape(-1, 3)
+        rng = np.random.default_rng(seed + 1)
+        uv = maxwell_velocities(n, u_scale, rng)
+        set_entries(os.path.join(directory, "system", "blockMeshDict"), {
+            "Lx": repr(tx * L), "Ly": repr(ty * L), "mLx": repr(-tx * L),
+            "mLy": repr(-ty * L), "nx": str(tx * cells), "ny": str(ty * cells)})
+        write_cloud(directory, positions, np.column_stack([uv, np.zeros(n)]), D, RHO)
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    if model == "cohesiveHardSphere":
+        text = use_cohesive_hard_sphere(directory, text, coeffs or hard_coeffs())
+    elif model == "pairCollision":
+        text = with_contact_counter(with_young(text, E_SOFT))
+        text = use_collision_model(directory, text, soft_block(cal, resolution, **(soft or {})))
+    elif model == "pairHertzDMT":
+        text = with_contact_counter(with_young(text, young))
+        text = use_collision_model(directory, text, hertz_dmt_block(young, resolution))
+    elif model != "none":
+        raise ValueError("unknown model %s" % model)
+    with open(props, "w") as fh:
+        fh.write(text)
+    return {"directory": directory, "n": n, "deltaT": delta_t, "steps": steps,
+            "L": (tx * gas["L"], ty * gas["L"])}

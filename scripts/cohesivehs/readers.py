@@ -1,4 +1,6 @@
-"""Read the Lagrangian (cloud) output of an OpenFOAM v1912 case, numpy only.
+"""Readers of an OpenFOAM v1912 case's output, numpy only: the Lagrangian
+(cloud) fields, the cloud in a window (Fig. 6), and the counters the
+cloud functions write to postProcessing (restarts joined).
 
 OpenFOAM v1912 writes a cloud's geometry as barycentric ``coordinates``
 ("(a b c d) celli tetFacei tetPti", relative to a tetrahedron of the mesh),
@@ -11,10 +13,20 @@ global Cartesian coordinates: that is what this module reads.
 Only ASCII files are read (``writeFormat ascii;``), plain or gzipped
 (``writeCompression on;``); a decomposed case must be reconstructed first.
 
-    import foam_lagrangian as fl
-    for t in fl.cloud_times("tutorials/twoParticleCollision/classic"):
-        c = fl.read_cloud("tutorials/twoParticleCollision/classic", t)
+    from cohesivehs import readers
+    for t in readers.cloud_times("tutorials/twoParticleCollision/classic"):
+        c = readers.read_cloud("tutorials/twoParticleCollision/classic", t)
         print(t, c["n"], c["positions"], c["U"], c["origId"])
+
+- read_cloud, cloud_times, read_foam_list, read_positions, angular_velocity:
+  the cloud's fields at a time;
+- snapshot: the particles in a window of the x-y plane, primaries and
+  agglomerates told apart (plotParticles.py draws it);
+- read_collisions: cohesiveHardSphere's counters,
+  postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat
+  (columns Time, collisions, bounces, agglomerations, repeats,
+  wallCollisions, parcels; a '#' header names them), over restarts;
+- read_contacts: the contactCounter's counts (pairCollision's contacts).
 """
 
 import gzip
@@ -23,17 +35,6 @@ import os
 import re
 
 import numpy as np
-
-__all__ = [
-    "FoamFileError",
-    "read_foam_list",
-    "read_positions",
-    "read_cloud",
-    "cloud_times",
-    "time_value",
-    "angular_velocity",
-    "FIELDS",
-]
 
 # The fields read_cloud reads: file name -> (key in the result, components,
 # dtype). origProc is written as "origProcId".
@@ -326,3 +327,209 @@ def angular_velocity(c):
     m = c["rho"] * math.pi * d ** 3 / 6.0
     inertia = 0.1 * m * d ** 2
     return c["angularMomentum"] / inertia[:, None]
+
+
+# ---- a window of the cloud (Fig. 6) --------------------------------------
+
+DEFAULT_SIZE = (2e-3, 1e-3)
+
+
+class ParticlesError(RuntimeError):
+    """A case or time without Lagrangian data, or a bad window."""
+
+
+def mesh_bounds(case):
+    """(lo, hi) of constant/polyMesh/points, and whether the boundary has cyclics.
+
+    Returns None for the bounds when the mesh cannot be read.
+    """
+    mesh = os.path.join(case, "constant", "polyMesh")
+    bounds = None
+    try:
+        pts = read_foam_list(os.path.join(mesh, "points"), 3)
+        bounds = (pts.min(axis=0), pts.max(axis=0))
+    except (FoamFileError, OSError, ValueError):
+        pass
+    cyclic = False
+    path = os.path.join(mesh, "boundary")
+    if os.path.isfile(path):
+        with open(path) as fh:
+            cyclic = re.search(r"\btype\s+cyclic\s*;", fh.read()) is not None
+    return bounds, cyclic
+
+
+def snapshot(case, time=None, centre=None, size=DEFAULT_SIZE, cloud="kinematicCloud",
+             d_primary=None, period=None):
+    """The particles of ``case`` at ``time`` inside a window.
+
+    ``time``: a time name or number (default: the latest with cloud data).
+    ``centre`` (x, y) [m]: default the middle of the mesh. ``size`` (w, h) [m].
+    ``d_primary``: default the smallest d of the cloud at that time.
+    ``period``: the cyclic length along x for periodic images (default: the
+    mesh's x-length when its boundary has cyclic patches, else none).
+    Returns a dict: ``time`` (name), ``centre``, ``size``, ``bounds`` (mesh
+    lo, hi or None), ``d_primary``, ``n_total``, ``n_agglomerates_total``
+    (parcels with d > d_primary in the whole cloud), and for the particles
+    in the window (circles touching it, images included): ``x`` (k, 2),
+    ``d`` (k,), ``n`` (k,) primaries per particle, ``primary`` (k,) bool.
+    Raises ParticlesError for a case or time without cloud data.
+    """
+    if not os.path.isdir(case):
+        raise ParticlesError("no such case directory: %s" % case)
+    try:
+        times = cloud_times(case, cloud)
+    except FoamFileError as err:
+        raise ParticlesError(str(err))
+    if not times:
+        raise ParticlesError("%s has no Lagrangian data of cloud '%s' at any time "
+                             "(<time>/lagrangian/%s/positions): run the case first"
+                             % (case, cloud, cloud))
+    if time is None:
+        name = times[-1]
+    else:
+        try:
+            time = float(time)
+        except ValueError:
+            raise ParticlesError("not a time: %r" % time)
+        match = [t for t in times
+                 if abs(time_value(t) - float(time)) <= 1e-9 * max(1.0, abs(float(time)))]
+        if not match:
+            raise ParticlesError("%s has no cloud data at t = %s; times with data: %s"
+                                 % (case, time, " ".join(times)))
+        name = match[0]
+    try:
+        c = read_cloud(case, name, cloud)
+    except FoamFileError as err:
+        raise ParticlesError(str(err))
+    if c["n"] == 0 or "d" not in c:
+        raise ParticlesError("%s: the cloud has no particles (or no 'd' file) at t = %s"
+                             % (case, name))
+    bounds, cyclic = mesh_bounds(case)
+    if centre is None:
+        if bounds is not None:
+            centre = 0.5 * (bounds[0][:2] + bounds[1][:2])
+        else:
+            centre = 0.5 * (c["positions"][:, :2].min(axis=0) + c["positions"][:, :2].max(axis=0))
+    centre = np.asarray(centre, dtype=float)
+    size = np.asarray(size, dtype=float)
+    if size.shape != (2,) or not np.all(size > 0):
+        raise ParticlesError("the window size must be two positive lengths, got %s" % size)
+    if period is None and cyclic and bounds is not None:
+        period = float(bounds[1][0] - bounds[0][0])
+    d = c["d"]
+    dp = float(d.min()) if d_primary is None else float(d_primary)
+    if not dp > 0:
+        raise ParticlesError("the primary diameter must be positive, got %g" % dp)
+    x = c["positions"][:, :2]
+    shifts = [0.0] if not period else [-period, 0.0, period]
+    xs, ds = [], []
+    lo, hi = centre - size / 2, centre + size / 2
+    for s in shifts:
+        xi = x + np.array([s, 0.0])
+        r = d / 2
+        inside = np.all((xi + r[:, None] >= lo) & (xi - r[:, None] <= hi), axis=1)
+        xs.append(xi[inside])
+        ds.append(d[inside])
+    xw = np.concatenate(xs) if xs else np.zeros((0, 2))
+    dw = np.concatenate(ds) if ds else np.zeros(0)
+    n = np.maximum(1, np.rint((dw / dp) ** 3)).astype(int)
+    primary = dw <= dp * (1 + 1e-6)
+    n[primary] = 1
+    return {
+        "case": case, "time": name, "centre": centre, "size": size, "bounds": bounds,
+        "period": period, "d_primary": dp, "n_total": int(c["n"]),
+        "n_agglomerates_total": int(np.sum(d > dp * (1 + 1e-6))),
+        "x": xw, "d": dw, "n": n, "primary": primary,
+    }
+
+
+# ---- postProcessing -------------------------------------------------------
+
+COLUMNS = ("Time", "collisions", "bounces", "agglomerations", "repeats",
+           "wallCollisions", "parcels")
+
+
+class CollisionsError(RuntimeError):
+    """A case without counters, or counters that cannot be read."""
+
+
+def _read_one(path):
+    """The columns of one collisions.dat as a dict of arrays (possibly empty)."""
+    names = None
+    rows = []
+    with open(path) as fh:
+        for line in fh:
+            s = line.strip()
+            if not s:
+                continue
+            if s.startswith("#"):
+                words = s.lstrip("#").split()
+                if words and words[0] == "Time":
+                    names = words
+                continue
+            try:
+                rows.append([float(w) for w in s.split()])
+            except ValueError:
+                raise CollisionsError("%s: cannot read the line %r" % (path, s))
+    names = names or list(COLUMNS)
+    missing = [c for c in COLUMNS if c not in names]
+    if missing:
+        raise CollisionsError("%s: no column(s) %s in the header" % (path, ", ".join(missing)))
+    if rows and any(len(r) != len(names) for r in rows):
+        raise CollisionsError("%s: rows of %d values for %d columns"
+                              % (path, len(rows[0]), len(names)))
+    data = np.array(rows, dtype=float).reshape(-1, len(names))
+    return {c: data[:, names.index(c)] for c in COLUMNS}
+
+
+def read_collisions(case, cloud="kinematicCloud"):
+    """The counters of ``case`` in time order, over all start-time folders.
+
+    Returns a dict of float arrays keyed by the column names (``Time``,
+    ``collisions``, ``bounces``, ``agglomerations``, ``repeats``,
+    ``wallCollisions``, ``parcels``), plus ``time`` (= ``Time``) and
+    ``fraction`` (agglomerations/collisions, NaN where there are none yet)
+    and ``folders`` (the start-time folders read). Raises CollisionsError
+    when the case has no collisions.dat.
+    """
+    if not os.path.isdir(case):
+        raise CollisionsError("no such case directory: %s" % case)
+    base = os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere")
+    folders = []
+    if os.path.isdir(base):
+        for name in os.listdir(base):
+            try:
+                t = float(name)
+            except ValueError:
+                continue
+            if os.path.isfile(os.path.join(base, name, "collisions.dat")):
+                folders.append((t, name))
+    if not folders:
+        raise CollisionsError(
+            "%s has no postProcessing/%s/cohesiveHardSphere/<startTime>/collisions.dat: "
+            "run the case first (with collisionModel cohesiveHardSphere)" % (case, cloud))
+    folders.sort()
+    parts = []
+    for t, name in folders:
+        part = _read_one(os.path.join(base, name, "collisions.dat"))
+        # A restart at t replaces whatever the earlier folders hold after t.
+        parts = [{c: p[c][p["Time"] <= t] for c in COLUMNS} for p in parts]
+        parts.append(part)
+    out = {c: np.concatenate([p[c] for p in parts]) for c in COLUMNS}
+    if len(out["Time"]) == 0:
+        raise CollisionsError("%s: the collisions.dat files hold no rows yet" % base)
+    out["time"] = out["Time"]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out["fraction"] = np.where(out["collisions"] > 0,
+                                   out["agglomerations"] / np.maximum(out["collisions"], 1),
+                                   np.nan)
+    out["folders"] = [name for t, name in folders]
+    return out
+
+
+def read_contacts(case, cloud="kinematicCloud"):
+    """contactCounter's counts, a dict of arrays (Time, onsets, ends, open)."""
+    base = os.path.join(case, "postProcessing", cloud, "contactCounter")
+    folders = sorted(os.listdir(base), key=float)
+    data = np.atleast_2d(np.loadtxt(os.path.join(base, folders[-1], "contacts.dat")))
+    return dict(zip(("Time", "onsets", "ends", "open"), data.T))

@@ -1,0 +1,286 @@
+"""Accuracy against a resolved reference: error against cost on the
+cohesive gas, against pairCollision with pairModel hertzDMT at 70 GPa
+(accuracy.csv, accuracy_runs.csv, accuracy.png)."""
+import math
+import os
+
+import numpy as np
+
+from .. import readers
+from ..cases.gas import gas_case
+from ..cases.models import E_SOFT, hard_coeffs
+from ..materials import D, E, NU, RHO, effective_modulus
+from ..theory.contact import rescaled_hamaker
+from .core import clean_fields, last_time, counts, run_case, write_csv
+
+
+# The reference: pairCollision with pairModel hertzDMT at the particles' real
+# modulus, resolved (collisionResolutionSteps ACC_RESOLUTION, checked at half
+# and twice that); the gas of the table, 1000 particles, ACC_SEEDS initial
+# gases
+ACC_N = 1000
+ACC_RESOLUTION = 5
+ACC_SEEDS = (1, 2, 3, 4, 5, 6)
+ACC_T = 0.1e-3
+ACC_SOFT_E = (1e6, 1e8, 1e10)
+ACC_SIZES = ("2", "3", "4+")
+
+
+def bound_energy(model, young=None, cal=None):
+    """The normal energy of a touching pair of the gas's spheres under a
+    soft-sphere model, from its overlap delta and approach speed vn
+    (arrays): kinetic, elastic, less the adhesion's work. Below zero the
+    pair is bound: damping only takes energy away, so it cannot leave (the
+    criterion of soft_sphere and resolvedContact). hertzDMT: the constant
+    DMT pull F (A rescaled to ``young``); pairSpringSliderDashpot: its
+    cohesionEnergyDensity gamma over the intersection circle,
+    pi/4 (2 d delta - delta^2), whose work is gamma pi/4 (d delta^2 - delta^3/3)."""
+    m_eff = 0.5 * RHO * math.pi * D ** 3 / 6
+    r_eff = D / 4
+    E_eff = effective_modulus(young or E_SOFT, NU)
+    K = 4.0 / 3.0 * E_eff * math.sqrt(r_eff)
+    if model == "pairHertzDMT":
+        F = rescaled_hamaker(young) * r_eff / (6 * 2e-10 ** 2)
+        return lambda delta, vn: 0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5 - F * delta
+    gamma = cal["gamma"]
+    return lambda delta, vn: (0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5
+                              - gamma * math.pi / 4 * (D * delta ** 2 - delta ** 3 / 3))
+
+
+def clusters(directory, model, box, energy=None):
+    """Primary particles per agglomerate or single particle at the end of a
+    run: the hard sphere's parcels by their volume (an agglomerate is one
+    sphere of the summed volume), the soft sphere's by the connected groups
+    of bound pairs: touching (centres closer than d, minimum image in the
+    periodic box of sides ``box``) with ``energy`` (bound_energy) below
+    zero, so that pairs in the middle of a bounce are not agglomerates."""
+    c = readers.read_cloud(directory, last_time(directory))
+    if model == "cohesiveHardSphere":
+        return np.rint((c["d"] / D) ** 3).astype(int)
+    x = c["positions"][:, :2]
+    U = c["U"][:, :2]
+    L = np.asarray(box, float)
+    root = np.arange(len(x))
+
+    def find(i):
+        while root[i] != i:
+            root[i] = root[root[i]]
+            i = root[i]
+        return i
+    for i in range(len(x) - 1):
+        dx = x[i + 1:] - x[i]
+        dx -= L * np.round(dx / L)
+        dist = np.sqrt(np.einsum("ij,ij->i", dx, dx))
+        near = np.nonzero(dist < D)[0]
+        if energy is not None and len(near):
+            vn = np.einsum("ij,ij->i", U[i + 1:][near] - U[i], dx[near]) / dist[near]
+            near = near[energy(D - dist[near], vn) < 0]
+        for j in near + i + 1:
+            root[find(i)] = find(j)
+    return np.unique([find(i) for i in range(len(x))], return_counts=True)[1]
+
+
+def size_distribution(sizes):
+    """Share of the agglomerates (2 or more primaries) with 2, 3 and 4 or
+    more primaries."""
+    sizes = np.asarray(sizes)
+    agg = sizes[sizes > 1]
+    if not len(agg):
+        return np.zeros(3)
+    return np.array([np.mean(agg == 2), np.mean(agg == 3), np.mean(agg >= 4)])
+
+
+def accuracy_outcome(case, model, box, energy=None):
+    """Collisions, agglomerations (primaries less agglomerates and singles:
+    the hard sphere's count; for the soft sphere its bound pairs less
+    closed loops), agglomerated fraction, size distribution and CPU s per
+    simulated s (the first step, with the start-up, left out) of a run."""
+    log = case["log"]
+    coll = counts(case["directory"], model)[0]
+    sizes = clusters(case["directory"], model, box, energy)
+    agg = int(sizes.sum() - len(sizes))
+    cost = (log[-1]["exec"] - log[0]["exec"]) / (log[-1]["time"] - log[0]["time"])
+    dist = size_distribution(sizes)
+    row = {"collisions": coll, "agglomerations": agg,
+           "fraction": agg / coll if coll else float("nan"), "cost": cost,
+           "subCycles": log[-1]["subCycles"], "steps": len(log)}
+    row.update(("share" + k, v) for k, v in zip(ACC_SIZES, dist))
+    return row
+
+
+def accuracy_candidates(quick):
+    """(name, label, model, gas_case arguments) of every candidate."""
+    paper = hard_coeffs()
+    dmt = hard_coeffs(cohesion="hertzDMT")
+    out = [("hardHamaker", "hard sphere, hamakerContact (the paper)", "cohesiveHardSphere",
+            {"coeffs": paper}),
+           ("hardHertzDMT", "hard sphere, hertzDMT", "cohesiveHardSphere", {"coeffs": dmt})]
+    for E in ACC_SOFT_E[:2] if quick else ACC_SOFT_E:
+        out.append(("pairHertzDMT_%g" % E, "pairCollision hertzDMT, E = %g Pa" % E,
+                    "pairHertzDMT", {"young": E, "resolution": ACC_RESOLUTION}))
+    out.append(("pairSSD", "pairCollision pairSpringSliderDashpot, E = 1e6 Pa (calibrated)",
+                "pairCollision", {"resolution": 4}))
+    return out
+
+
+def part_accuracy(out, quick, cal):
+    """Error against cost on the cohesive gas (area fraction 0.2, u_scale
+    5 cm/s, step 4e-6 s), ACC_N particles (quick: 300) over ACC_T
+    (quick: 0.4 of it), against a truth: pairCollision with pairModel hertzDMT
+    at E = 70 GPa resolved (collisionResolutionSteps ACC_RESOLUTION; half
+    and twice that on the first seed show its convergence), over ACC_SEEDS
+    initial gases (quick: 2) for its statistical error. Candidates on the
+    same gases: the hard sphere with hamakerContact and with hertzDMT,
+    pairCollision hertzDMT softened to 1 MPa, 100 MPa, 10 GPa with the
+    Hamaker constant rescaled to keep the critical speed, and the
+    calibrated pairSpringSliderDashpot at 1 MPa. Errors: collisions
+    (relative), agglomerated fraction (absolute), agglomerate size
+    distribution (total variation distance over 2, 3, 4+ primaries).
+    accuracy_runs.csv (every run), accuracy.csv (means, errors), accuracy.png."""
+    n = 300 if quick else ACC_N
+    dt = 0.02 * D / 0.05
+    steps = int(round((0.4 if quick else 1) * ACC_T / dt))
+    seeds = ACC_SEEDS[:2] if quick else ACC_SEEDS
+    rows = []
+
+    def run(name, label, model, seed, kwargs):
+        d = os.path.join(out, "cases", "accuracy", "%s_seed%d" % (name, seed))
+        case = gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n,
+                        **kwargs)
+        run_case(case)
+        energy = None if model == "cohesiveHardSphere" else \
+            bound_energy(model, kwargs.get("young"), cal)
+        row = dict(name=name, label=label, model=model, seed=seed, N=n,
+                   T=steps * dt, resolution=kwargs.get("resolution", ""),
+                   **accuracy_outcome(case, model, case["L"], energy))
+        rows.append(row)
+        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
+                                   "fraction", "cost", "subCycles")}, flush=True)
+        clean_fields(d)
+        return row
+
+    ref_kw = {"young": E, "resolution": ACC_RESOLUTION}
+    for res in (ACC_RESOLUTION / 2, 2 * ACC_RESOLUTION):
+        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
+            seeds[0], dict(ref_kw, resolution=res))
+    for seed in seeds:
+        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
+            seed, ref_kw)
+    for name, label, model, kw in accuracy_candidates(quick):
+        for seed in seeds:
+            run(name, label, model, seed, kw)
+    write_csv(os.path.join(out, "accuracy_runs.csv"), rows, list(rows[-1]))
+    summary = accuracy_summary(rows)
+    write_csv(os.path.join(out, "accuracy.csv"), summary, list(summary[0]))
+    print(format_accuracy(summary))
+    _plot_accuracy(os.path.join(out, "accuracy.png"), summary, n, steps * dt)
+    return summary
+
+
+def accuracy_summary(rows):
+    """Per candidate (and the reference at each resolution): the means over
+    its seeds, their standard errors, and its errors against the
+    reference's means with their standard errors (the candidate's and the
+    reference's combined)."""
+    names = list(dict.fromkeys(r["name"] for r in rows))
+    out = []
+    for name in names:
+        mine = [r for r in rows if r["name"] == name]
+        s = {"name": name, "label": mine[0]["label"], "seeds": len(mine)}
+        for q in ("collisions", "fraction", "cost"):
+            v = np.array([r[q] for r in mine], float)
+            s[q] = float(v.mean())
+            s[q + "SE"] = float(v.std(ddof=1) / math.sqrt(len(v))) if len(v) > 1 else \
+                float("nan")
+        dist = np.array([[r["share" + k] for k in ACC_SIZES] for r in mine])
+        for k, col, se in zip(ACC_SIZES, dist.mean(axis=0),
+                              dist.std(axis=0, ddof=1) / math.sqrt(len(mine))
+                              if len(mine) > 1 else [float("nan")] * 3):
+            s["share" + k] = float(col)
+            s["share" + k + "SE"] = float(se)
+        s["agglomerations"] = float(np.mean([r["agglomerations"] for r in mine]))
+        s["subCycles"] = mine[-1]["subCycles"]
+        out.append(s)
+    ref = next(s for s in out if s["name"] == "reference")
+    for s in out:
+        if s["name"].startswith("reference_res"):
+            # The same gas at another resolution: against the reference's
+            # run of that seed, no statistical error
+            one = next(r for r in rows if r["name"] == "reference"
+                       and r["seed"] == next(m["seed"] for m in rows if m["name"] == s["name"]))
+            s["collisionError"] = abs(s["collisions"] / one["collisions"] - 1)
+            s["fractionError"] = abs(s["fraction"] - one["fraction"])
+            s["sizeError"] = 0.5 * sum(abs(s["share" + k] - one["share" + k])
+                                       for k in ACC_SIZES)
+            for q in ("collision", "fraction", "size"):
+                s[q + "ErrorSE"] = float("nan")
+            continue
+
+        def both(a, b):
+            return a if s is ref else math.sqrt(a * a + b * b)
+        s["collisionError"] = abs(s["collisions"] / ref["collisions"] - 1)
+        s["collisionErrorSE"] = both(s["collisionsSE"], ref["collisionsSE"]) / ref["collisions"]
+        s["fractionError"] = abs(s["fraction"] - ref["fraction"])
+        s["fractionErrorSE"] = both(s["fractionSE"], ref["fractionSE"])
+        s["sizeError"] = 0.5 * sum(abs(s["share" + k] - ref["share" + k]) for k in ACC_SIZES)
+        s["sizeErrorSE"] = 0.5 * sum(both(s["share" + k + "SE"], ref["share" + k + "SE"])
+                                     for k in ACC_SIZES)
+    return out
+
+
+def format_accuracy(summary):
+    """The summary as a markdown table (as validation/results/README.md)."""
+    lines = ["| candidate | CPU s per simulated s | collisions | error | agglomerated "
+             "fraction | error | sizes 2 / 3 / 4+ | error |",
+             "|---|---|---|---|---|---|---|---|"]
+    for s in summary:
+        lines.append("| %s | %.3g | %.0f +- %.0f | %.3f +- %.3f | %.4f +- %.4f | %.4f +- %.4f"
+                     " | %.2f / %.2f / %.2f | %.2f +- %.2f |" % (
+                         s["label"], s["cost"], s["collisions"], s["collisionsSE"],
+                         s["collisionError"], s["collisionErrorSE"], s["fraction"],
+                         s["fractionSE"], s["fractionError"], s["fractionErrorSE"],
+                         s["share2"], s["share3"], s["share4+"], s["sizeError"],
+                         s["sizeErrorSE"]))
+    return "\n".join(lines)
+
+
+def _plot_accuracy(path, summary, n, T):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axes = plt.subplots(1, 3, figsize=(15, 5.4))
+    ref = next(s for s in summary if s["name"] == "reference")
+    markers = dict(hardHamaker="o", hardHertzDMT="D", pairSSD="s")
+    for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
+                         (axes[1], "fraction", "error in agglomerated fraction"),
+                         (axes[2], "size", "error in agglomerate sizes (total variation)")):
+        floor = 1e-4
+        for s in summary:
+            if s["name"].startswith("reference"):
+                continue
+            err = max(s[q + "Error"], floor)
+            ax.errorbar([s["cost"]], [err], yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
+                                                  [s[q + "ErrorSE"]]],
+                        fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
+        se = {"collision": ref["collisionsSE"] / ref["collisions"],
+              "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
+        ax.axhline(se, color="k", ls="--", lw=0.8,
+                   label="reference's standard error (%d seeds)" % ref["seeds"])
+        ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
+                   label="reference's cost (70 GPa, resolution %d)" % ACC_RESOLUTION)
+        for s in summary:
+            if s["name"].startswith("reference_res"):
+                ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
+                        label="reference, one seed, %s" % s["label"].split(" at ")[1])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("cost: CPU s per simulated s")
+        ax.set_ylabel(title + " (floor %g)" % floor)
+        ax.grid(True, which="both", alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5)
+    fig.suptitle("cohesive gas, %d particles, %.2g ms, against pairCollision hertzDMT at "
+                 "70 GPa" % (n, 1e3 * T), fontsize=10)
+    fig.tight_layout(rect=(0, 0.13, 1, 1))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,147 @@
+"""The model's own cost, side by side with collisionModel none from the
+same start (speed.csv)."""
+import os
+import re
+import shutil
+
+from ..cases import channel
+from ..cases.channel import channel_case
+from ..cases.gas import gas_case
+from ..foamfile import exact, replace_entries, replace_one, set_entries
+from ..materials import D
+from ..run import run_application
+from .core import SCALING_PHASES, SOLVER, parse_log, phase_times, run_case, step_cost, write_csv
+
+
+SPEED_HEIGHT = 0.01     # the channel of issue 15: 1 cm, about 9 d a step
+SPEED_COLUMNS = (("scene", "N", "stepFactor", "deltaT", "steps", "runs", "sNone", "sHard",
+                  "ratio", "noneSpread", "hardSpread", "peakMBNone", "peakMBHard",
+                  "memRatio") + tuple("ms_" + ph for ph in SCALING_PHASES)
+                 + ("collisions", "agglomerations"))
+
+
+def _restart_copy(source, directory, model_line):
+    """A copy of the case ``source`` that starts from its latest time with
+    ``model_line`` as its collisionModel line (the fields, mesh, settings)."""
+    if os.path.exists(directory):
+        shutil.rmtree(directory)
+    shutil.copytree(source, directory, ignore=shutil.ignore_patterns("log.*", "postProcessing"))
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    with open(props, "w") as fh:
+        fh.write(replace_one(r"(?m)^\s*collisionModel\s+\S+;", model_line, text,
+                             "collisionModel line"))
+    return directory
+
+
+def _timed_restart(directory, start, steps, dt, debug=False):
+    """Run the solver in ``directory`` from time ``start`` for ``steps``
+    steps; returns (s per step after the first 3, peak MB, log path); the
+    times it wrote are removed, so that the next run starts alike."""
+    control = os.path.join(directory, "system", "controlDict")
+    with open(control) as fh:
+        text = fh.read()
+    text = replace_entries(text, {"startFrom": "latestTime", "endTime": exact(start + steps * dt),
+                                  "writeControl": "timeStep", "writeInterval": "%d" % steps},
+                           where=control)
+    text = re.sub(r"\nDebugSwitches \{[^}]*\}\n", "\n", text)
+    if debug:
+        text += "\nDebugSwitches { cohesiveHardSphere 1; }\n"
+    with open(control, "w") as fh:
+        fh.write(text)
+    peak = run_application(directory, [SOLVER])
+    log = os.path.join(directory, "log." + SOLVER)
+    cost = step_cost(parse_log(log), 3)
+    for name in os.listdir(directory):
+        try:
+            if float(name) > start * (1 + 1e-9):
+                shutil.rmtree(os.path.join(directory, name))
+        except ValueError:
+            pass
+    return cost, peak, log
+
+
+def part_speed(out, quick, only=None):
+    """The model's own cost: cohesiveHardSphere against collisionModel none
+    from the same start, in runs interleaved none/hard/hard/none/..., the
+    fastest of each reported (this machine scatters by 20-30% from run to
+    run) with the spread (slowest/fastest), peak memory, and the phases of
+    one more run with the debug switch. The channel of 1 cm (Re 1000,
+    frozen Poiseuille flow, particles with the fluid's velocity) at 2000,
+    20000 and 200000 particles, at the tutorial's step (about 9 diameters at
+    the centreline) and at ten times it; the gas at 20000. The start is
+    written once by a few steps of none (the injection is not timed).
+    ``only``: the scenes to run, as "scene:N:factor" strings."""
+    rows = []
+    sizes = (2000, 20000) if quick else (2000, 20000, 200000)
+    scenes = [("channel", n, f) for n in sizes for f in (1, 10)] + [("gas", 20000, 1)]
+    if only:
+        scenes = [sc for sc in scenes if "%s:%d:%d" % sc in only]
+    starts = {}
+    for scene, n, factor in scenes:
+        base = os.path.join(out, "cases", "speed", "%s_%d_x%d" % (scene, n, factor))
+        if scene == "channel":
+            dt0 = channel.derive(channel.parser().parse_args(
+                ["-H", repr(SPEED_HEIGHT), "-particles", str(n)]))["cloudDeltaT"]
+            dt = factor * dt0
+            if n not in starts:
+                starts[n] = channel_case(os.path.join(out, "cases", "speed", "start_%d" % n),
+                                         n, "none", steps=3, delta_t=dt0,
+                                         height=SPEED_HEIGHT)
+                run_case(starts[n])
+            t0 = 3 * dt0
+            cases = {model: _restart_copy(starts[n]["directory"], base + "_" + model,
+                                          "    collisionModel  %s;" % name)
+                     for model, name in (("none", "none"), ("hard", "cohesiveHardSphere"))}
+            for d in cases.values():
+                set_entries(os.path.join(d, "system", "controlDict"), {"deltaT": exact(dt)})
+        else:
+            # written at t = 0 as it starts, no injection
+            dt = factor * 0.02 * D / 0.05
+            t0 = 0.0
+            cases = {model: gas_case(base + "_" + model, n, name, steps=3,
+                                     delta_t=dt)["directory"]
+                     for model, name in (("none", "none"), ("hard", "cohesiveHardSphere"))}
+            for d in cases.values():
+                run_application(d, ["blockMesh"])
+        per_run = (2e5 if quick else 4e6) / (n * factor)
+        steps = int(min(200, max(10, per_run)))
+        runs = 3 if (quick or n > 20000) else 5
+        times = {"none": [], "hard": []}
+        peaks = {"none": [], "hard": []}
+        for r in range(runs):
+            for model in (("none", "hard") if r % 2 == 0 else ("hard", "none")):
+                cost, peak, _ = _timed_restart(cases[model], t0, steps, dt)
+                times[model].append(cost)
+                peaks[model].append(peak)
+        _, _, log = _timed_restart(cases["hard"], t0, steps, dt, debug=True)
+        phases = phase_times(log, 3)
+        coll, agg = 0, 0
+        with open(log) as fh:
+            for line in fh:
+                m = re.search(r"cumulative (\d+) collisions, (\d+) agglomerations", line)
+                if m:
+                    coll, agg = int(m.group(1)), int(m.group(2))
+        row = {"scene": scene, "N": n, "stepFactor": factor, "deltaT": dt, "steps": steps,
+               "runs": runs, "sNone": min(times["none"]), "sHard": min(times["hard"]),
+               "noneSpread": max(times["none"]) / min(times["none"]),
+               "hardSpread": max(times["hard"]) / min(times["hard"]),
+               "peakMBNone": max(peaks["none"]), "peakMBHard": max(peaks["hard"]),
+               "collisions": coll, "agglomerations": agg}
+        row["ratio"] = row["sHard"] / row["sNone"]
+        row["memRatio"] = row["peakMBHard"] / row["peakMBNone"]
+        row.update({"ms_" + ph: v for ph, v in phases.items()})
+        rows.append(row)
+        print("%-7s N %6d  x%-2d dt %.3g  %d steps x %d runs: none %.4g s, hard %.4g s per step,"
+              " ratio %.3f (spread %.2f / %.2f), memory %.2f; phases [ms] %s; %d collisions"
+              % (scene, n, factor, dt, steps, runs, row["sNone"], row["sHard"], row["ratio"],
+                 row["noneSpread"], row["hardSpread"], row["memRatio"],
+                 " ".join("%s %.2f" % (ph, phases[ph]) for ph in SCALING_PHASES), coll),
+              flush=True)
+        for d in cases.values():
+            shutil.rmtree(d)
+    for start in starts.values():
+        shutil.rmtree(start["directory"])
+    write_csv(os.path.join(out, "speed.csv"), rows, columns=SPEED_COLUMNS)
+    return rows
