@@ -141,7 +141,7 @@ def test_coupled_case_is_the_particle_case_coupled(tmp_path):
     assert proc.returncode == 0 and "-coupled" in proc.stdout and "-depth" in proc.stdout
     proc = case_setup(dest, "-coupled")
     assert proc.returncode == 0, proc.stderr
-    mass = 20000 * 2200 * np.pi / 6 * D ** 3
+    mass = 20000 * materials.sphere_mass(D, materials.RHO)
     loading = mass / (1.2 * 0.012 * 0.003 * 0.003 / 32)
     assert "Mass loading %.3g " % loading in proc.stdout and "two-way" in proc.stdout
     part, coupled = dest / "particles", dest / "coupled"
@@ -320,7 +320,7 @@ def check_books(case, n0, proc):
     assert np.all(np.diff(books, axis=0) >= 0)
     assert np.all(c["agglomerations"] <= c["collisions"])
     assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
-    mass0 = n0 * 2200 * np.pi * D ** 3 / 6
+    mass0 = n0 * materials.sphere_mass(D, materials.RHO)
     L, H = 0.012, 0.003
     times = readers.cloud_times(case)
     assert len(times) >= 5

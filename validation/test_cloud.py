@@ -164,7 +164,7 @@ def test_hard_disk_gas_collision_frequency_is_enskogs(tmp_path, phi):
 def test_hard_disk_gas_cools_by_haffs_law(tmp_path):
     e, phi, n, u = 0.9, 0.1, 1000, 0.05
     L = hdg.box_side(n, D, phi)
-    m = 2200 * math.pi * D**3 / 6
+    m = materials.sphere_mass(D, materials.RHO)
     T0 = m * u**2
     omega0 = kt.enskog_collision_frequency(n / L**2, D, T0, m, phi)
     tau = 4 / ((1 - e**2) * omega0)
@@ -398,7 +398,7 @@ def test_overlapping_pairs_collide_if_approaching_and_are_left_if_not(tmp_path):
     U = np.array([[0.01, 0, 0], [-0.01, 0, 0], [-0.01, 0, 0], [0.01, 0, 0]])
     # Start one step back along their paths: the cloud takes x - U dt as
     # where each particle began the step it is collided in
-    hdg.write_cloud(gas["directory"], x - U * 1e-5, U, D, 2200.0)
+    hdg.write_cloud(gas["directory"], x - U * 1e-5, U, D, materials.RHO)
     hdg.run_case(gas["directory"])
     cloud = readers.read_cloud(gas["directory"], "1e-05")
     Uafter = cloud["U"][np.argsort(cloud["origId"])]

@@ -313,8 +313,8 @@ def test_tabor_parameter_reported_once_per_pair_type_and_warned():
         types = pair_types(log)
         assert len(types) == 2
         for (rEff, mu, _), (d1, d2) in zip(types, sizes):
-            assert rEff == pytest.approx(materials.effective_properties(d1, d2, 2200, 2200)[1],
-                                         rel=1e-5)
+            r_star = materials.effective_properties(d1, d2, materials.RHO, materials.RHO)[1]
+            assert rEff == pytest.approx(r_star, rel=1e-5)
             assert mu == pytest.approx(hs.tabor_parameter(rEff, A, PAIR.E, PAIR.nu),
                                        rel=1e-5)
             assert (mu > 0.1) == warned

@@ -187,7 +187,7 @@ def test_classic_limit_head_on_restitution_is_e(e):
 def test_both_sides_of_the_slide_stick_boundary(Jnc):
     e, f, vn = 0.9, 0.15, 0.2
     d1, d2 = 12e-6, 8e-6
-    m1, m2 = materials.sphere_mass(d1, 2200), materials.sphere_mass(d2, 2200)
+    m1, m2 = materials.sphere_mass(d1, materials.RHO), materials.sphere_mass(d2, materials.RHO)
     mEff = m1 * m2 / (m1 + m2)
     # Eq. 9 with Eq. 7: slide when f(m*(1+e)vn + Jnc) < (2/7) m* |Gct0|
     boundary = 3.5 * f * ((1 + e) * vn + Jnc / mEff)
@@ -218,7 +218,7 @@ def test_cohesive_impulse_scales_as_approach_speed_to_minus_one_fifth():
     assert slope == pytest.approx(-0.2, abs=1e-12)
     # Eq. 31 with the paper's numbers: 0.238 = Ct/6 = 1.43/6
     h = PAPER["hamakerContactCoeffs"]
-    mEff, rEff = materials.effective_properties(d1, d2, 2200, 2200)
+    mEff, rEff = materials.effective_properties(d1, d2, materials.RHO, materials.RHO)
     EEff = h["E"] / (2 * (1 - h["nu"] ** 2))
     eq31 = (1.43 / 6) * (mEff**2 / (EEff**2 * speeds)) ** 0.2 * h["A"] * rEff**0.8 / 2e-10**2
     np.testing.assert_allclose(Jnc, eq31, rtol=1e-14)
@@ -321,7 +321,7 @@ def test_agglomerate_mass_volume_momentum_centre(inertia):
         M = m1 + m2
         # Volume: d^3 = d1^3 + d2^3; mass is then rho*volume for equal rho
         assert r["d"] ** 3 == pytest.approx(p["d1"] ** 3 + p["d2"] ** 3, rel=1e-14)
-        assert materials.sphere_mass(r["d"], 2200) == pytest.approx(M, rel=1e-14)
+        assert materials.sphere_mass(r["d"], materials.RHO) == pytest.approx(M, rel=1e-14)
         assert_vec_close(M * r["U"], m1 * p["U1"] + m2 * p["U2"], 1e-13,
                          m1 * np.linalg.norm(p["U1"]) + m2 * np.linalg.norm(p["U2"]))
         a1 = 0.5 * (p["d1"] + p["d2"]) * m2 / M      # Eq. 24

@@ -72,7 +72,7 @@ def test_head_on_rebound_with_a_constant_cohesive_impulse():
     """U'n = -e un + Jnc/m (Eq. 4 with m* = m)."""
     Jnc = 1e-13
     walls = walls_with(cohesion="constantImpulse", Jnc=Jnc)
-    m = materials.sphere_mass(10e-6, 2200)
+    m = materials.sphere_mass(D, materials.RHO)
     r = one(walls, cc.wall_hit(10e-6, DOWN, (0, -0.2, 0)))
     assert r["outcome"] == "bounce"
     np.testing.assert_allclose(r["U"][1], 0.8 * 0.2 - Jnc / m, rtol=1e-13)
@@ -84,7 +84,7 @@ def test_critical_wall_sticking_speed_is_the_pair_formula_with_m_and_r(d):
     """Head-on (no slip: Eq. 20 alone decides): captured below the pair's
     closed form with m* = m, r* = r, the sphere-plane force A r/(6 Dc^2)
     and E* of particle against wall; bounced above."""
-    v = hs.wall_critical_speed(d, 2200)
+    v = hs.wall_critical_speed(d, materials.RHO)
     hits = [cc.wall_hit(d, DOWN, (0, -s * v, 0)) for s in (1 - 1e-6, 1 + 1e-6)]
     below, above = cc.run_walls(pair_coeffs(), hits)
     assert below["outcome"] == "captured" and above["outcome"] == "bounce"
@@ -96,7 +96,7 @@ def test_critical_wall_sticking_speed_is_the_pair_formula_with_m_and_r(d):
     coeffs["hamakerContactCoeffs"]["E"] = soft["youngsModulus"]
     r = cc.run_walls(coeffs, hits[1:], material=soft)[0]
     assert r["outcome"] == "captured"
-    assert hs.wall_critical_speed(d, 2200, material=soft) > (1 + 1e-6) * v
+    assert hs.wall_critical_speed(d, materials.RHO, material=soft) > (1 + 1e-6) * v
 
 
 def crowe(u, v, omega, r, e, f):
@@ -170,7 +170,7 @@ def test_patch_override_replaces_the_walls_coefficients():
     walls = walls_with(patches={"lowerWall": {"e": 0.5}})
     hit = cc.wall_hit(10e-6, DOWN, (0, -1.0, 0))
     plain, lower = cc.run_walls(pair_coeffs(walls), [hit, dict(hit, patch="lowerWall")])
-    m = materials.sphere_mass(10e-6, 2200)
+    m = materials.sphere_mass(D, materials.RHO)
     assert plain["Jna"] == pytest.approx(-m * 1.8, rel=1e-14)
     assert lower["Jna"] == pytest.approx(-m * 1.5, rel=1e-14)
 

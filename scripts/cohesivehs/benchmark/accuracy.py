@@ -9,7 +9,7 @@ import numpy as np
 from .. import readers
 from ..cases.gas import gas_case
 from ..cases.models import E_SOFT, hard_coeffs
-from ..materials import D, E, NU, RHO, effective_modulus
+from ..materials import DC, D, E, NU, RHO, effective_modulus
 from ..theory.contact import rescaled_hamaker
 from .core import clean_fields, last_time, counts, run_case, write_csv
 
@@ -40,7 +40,7 @@ def bound_energy(model, young=None, cal=None):
     E_eff = effective_modulus(young or E_SOFT, NU)
     K = 4.0 / 3.0 * E_eff * math.sqrt(r_eff)
     if model == "pairHertzDMT":
-        F = rescaled_hamaker(young) * r_eff / (6 * 2e-10 ** 2)
+        F = rescaled_hamaker(young) * r_eff / (6 * DC ** 2)
         return lambda delta, vn: 0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5 - F * delta
     gamma = cal["gamma"]
     return lambda delta, vn: (0.5 * m_eff * vn ** 2 + 0.4 * K * delta ** 2.5

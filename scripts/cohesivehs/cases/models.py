@@ -8,7 +8,7 @@ import os
 import re
 
 from ..foamfile import exact, foam_dict, replace_entries, replace_one
-from ..materials import D, FRICTION, NU, PAPER_COEFFS, RESTITUTION
+from ..materials import DC, D, FRICTION, NU, PAPER_COEFFS, RESTITUTION
 from ..theory import soft_sphere
 from ..theory.contact import rescaled_hamaker
 
@@ -87,7 +87,7 @@ def hertz_dmt_block(E, resolution, mu=FRICTION):
             e                   %(e)r;
             mu                  %(mu)r;
             A                   %(A)r;
-            Dc                  2e-10;
+            Dc                  %(Dc)r;
             collisionResolutionSteps %(res)r;
             useEquivalentSize   no;
         }
@@ -104,5 +104,5 @@ def hertz_dmt_block(E, resolution, mu=FRICTION):
             cohesionEnergyDensity 0;
         }
     }
-""" % {"d": D, "e": RESTITUTION, "mu": float(mu), "A": rescaled_hamaker(E),
+""" % {"d": D, "e": RESTITUTION, "mu": float(mu), "A": rescaled_hamaker(E), "Dc": DC,
        "res": float(resolution), "nu": NU}
