@@ -1,4 +1,5 @@
-"""scripts/benchmark.py's pieces and the contactCounter cloud function.
+"""The benchmark's pieces (cohesivehs.benchmark, cohesivehs.cases) and the
+contactCounter cloud function.
 
 - contactCounter (pairCollision's contacts from the collision records), on
   two particles that meet once head-on: without cohesion 1 onset and 1 end;
