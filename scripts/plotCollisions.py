@@ -67,7 +67,7 @@ def _read_one(path):
         raise CollisionsError("%s: rows of %d values for %d columns"
                               % (path, len(rows[0]), len(names)))
     data = np.array(rows, dtype=float).reshape(-1, len(names))
-    return {c: data[:, names.index(c)] for c in COLUMNS}
+    return {c: data[:, k] for k, c in enumerate(names)}
 
 
 def read_collisions(case, cloud="kinematicCloud"):
@@ -75,7 +75,9 @@ def read_collisions(case, cloud="kinematicCloud"):
 
     Returns a dict of float arrays keyed by the column names (``Time``,
     ``collisions``, ``bounces``, ``agglomerations``, ``repeats``,
-    ``wallCollisions``, ``parcels``), plus ``time`` (= ``Time``) and
+    ``wallCollisions``, ``parcels``, and any further columns that every
+    folder's header names: ``wallCaptures``, ``<patch>Depositions``,
+    ``<patch>DepositedMass``), plus ``time`` (= ``Time``) and
     ``fraction`` (agglomerations/collisions, NaN where there are none yet)
     and ``folders`` (the start-time folders read). Raises CollisionsError
     when the case has no collisions.dat.
@@ -101,9 +103,12 @@ def read_collisions(case, cloud="kinematicCloud"):
     for t, name in folders:
         part = _read_one(os.path.join(base, name, "collisions.dat"))
         # A restart at t replaces whatever the earlier folders hold after t.
-        parts = [{c: p[c][p["Time"] <= t] for c in COLUMNS} for p in parts]
+        parts = [{c: p[c][p["Time"] <= t] for c in p} for p in parts]
         parts.append(part)
-    out = {c: np.concatenate([p[c] for p in parts]) for c in COLUMNS}
+    # Columns beyond COLUMNS (wallCaptures, <patch>Depositions, ...) when
+    # every folder has them
+    names = [c for c in parts[-1] if all(c in p for p in parts)]
+    out = {c: np.concatenate([p[c] for p in parts]) for c in names}
     if len(out["Time"]) == 0:
         raise CollisionsError("%s: the collisions.dat files hold no rows yet" % base)
     out["time"] = out["Time"]

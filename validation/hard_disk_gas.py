@@ -298,7 +298,8 @@ def _patch_faces(block):
 
 def _rewrite_mesh(directory, walls, dims, L, cells):
     """Rewrite system/blockMeshDict and 0.orig/U of a copied template: with
-    ``walls`` the patches bottom and top become walls (noSlip), with dims 3
+    ``walls`` the patches bottom and top become walls (noSlip), with
+    ``walls="box"`` left and right too, with dims 3
     the block gets ``cells`` cells in z and frontAndBack becomes the cyclic
     pair back (z = 0) and front (z = Lz = L)."""
     path = os.path.join(directory, "system", "blockMeshDict")
@@ -308,7 +309,7 @@ def _rewrite_mesh(directory, walls, dims, L, cells):
     with open(ufile) as fh:
         utext = fh.read()
     if walls:
-        for name in ("bottom", "top"):
+        for name in ("bottom", "top") + (("left", "right") if walls == "box" else ()):
             m = _patch_block(text, name)
             ind = m.group(1)
             faces = " ".join(_patch_faces(m.group(0)))
@@ -376,7 +377,8 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
     - walls: the y-ends (patches bottom at y = 0, top at y = L) are walls
       instead of a cyclic pair (the box stays periodic in x, and in z with
       dims 3); the centres are then at least d/2 + min_gap from both walls,
-      and periodic images are checked along x (and z) only;
+      and periodic images are checked along x (and z) only; walls="box"
+      makes the x-ends (left at x = 0, right at x = L) walls too;
     - dims: 2 (the template's one-cell-thick box, disks in its mid-plane,
       phi an area fraction) or 3 (a cube of side L, cyclic in z too with
       ``cells`` cells in z, spheres placed and moving in 3-D, phi the volume
@@ -416,7 +418,7 @@ def make_case(directory, n=400, diameter=10e-6, density=2200.0, phi=0.2,
         write_interval = max(1, steps // 4)
 
     rng = np.random.default_rng(seed)
-    periodic = [True, not walls] + ([True] if dims == 3 else [])
+    periodic = [walls != "box", not walls] + ([True] if dims == 3 else [])
     x = place_spheres(n, diameter, [L] * dims, rng, min_gap=min_gap, periodic=periodic)
     u = maxwell_velocities(n, u_scale, rng, exact=exact_temperature, dims=dims)
     if dims == 2:

@@ -12,6 +12,7 @@ of the speeds and of the box size.
 import copy
 import math
 import os
+import re
 import shutil
 import subprocess
 
@@ -21,6 +22,7 @@ import pytest
 import cohesive_collide as cc
 import foam_lagrangian as fl
 import hard_disk_gas as hdg
+import plotDeposition as pd
 import reference_law as ref
 from test_cloud import D, TUTORIAL, set_entry, spheres_of
 from test_decomposition import assert_books
@@ -506,29 +508,16 @@ def deposit_gas(directory, steps, dt, x0=None):
     return gas
 
 
-def read_deposits(directory):
-    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere")
-    rows = []
-    for start in sorted(os.listdir(base), key=float):
-        path = os.path.join(base, start, "deposits.dat")
-        for line in open(path):
-            if not line.startswith("#"):
-                t, patch, x, y, z, d = line.split()
-                rows.append((float(t), patch, float(x), float(y), float(z), float(d)))
-    return rows
-
-
 def assert_deposit_run(gas, end):
     """Two deposits where and when they touched, on the bottom wall (C on
     A), B bounced off A at e 0.9 less Jnc/m, and the books: in flight plus
     deposited = initial."""
-    rows = read_deposits(gas["directory"])
-    assert [row[1] for row in rows] == ["bottom", "bottom"]
-    got = np.array([[row[0], row[2], row[3], row[4]] for row in rows])
-    np.testing.assert_allclose(got[:, 0], gas["expected_deposits"][:, 0], rtol=1e-9)
-    np.testing.assert_allclose(got[:, 1:], gas["expected_deposits"][:, 1:], rtol=0,
+    dep = pd.read_deposits(gas["directory"])
+    assert list(dep["patch"]) == ["bottom", "bottom"]
+    np.testing.assert_allclose(dep["time"], gas["expected_deposits"][:, 0], rtol=1e-9)
+    np.testing.assert_allclose(dep["x"], gas["expected_deposits"][:, 1:], rtol=0,
                                atol=1e-9 * gas["L"])
-    np.testing.assert_allclose([row[5] for row in rows], D, rtol=1e-14)
+    np.testing.assert_allclose(dep["d"], D, rtol=1e-14)
     cloud = fl.read_cloud(gas["directory"], fl.cloud_times(gas["directory"])[-1])
     assert len(cloud["d"]) == 1
     m = gas["mass"]
@@ -539,6 +528,9 @@ def assert_deposit_run(gas, end):
     dat = collisions_dat(gas["directory"])
     assert dat["bottomDepositions"] == 2 and dat["topDepositions"] == 0
     assert dat["parcels"] == 1 and dat["wallCaptures"] == 1
+    # A's alone: the others meet deposits; per patch too (over a restart)
+    assert dat["wallCollisions"] == dat["bottomWallCollisions"] == 1
+    assert dat["topWallCollisions"] == 0
     in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
     assert abs(in_flight + dat["bottomDepositedMass"] - 3 * m) <= 1e-12 * 3 * m
 
@@ -555,9 +547,10 @@ def test_cloud_deposits_grow_and_never_move(tmp_path):
     decomposed = deposit_gas(tmp_path / "decomposed", steps, dt)
     hdg.run_case(decomposed["directory"], ranks=2, n=(2, 1, 1))
     assert_deposit_run(decomposed, steps * dt)
-    a, b = read_deposits(serial["directory"]), read_deposits(decomposed["directory"])
-    assert [row[1] for row in a] == [row[1] for row in b]
-    np.testing.assert_allclose([row[2:] for row in b], [row[2:] for row in a], rtol=1e-12)
+    a, b = (pd.read_deposits(gas["directory"]) for gas in (serial, decomposed))
+    assert list(a["patch"]) == list(b["patch"])
+    for key in ("time", "x", "d"):
+        np.testing.assert_allclose(b[key], a[key], rtol=1e-12)
 
 
 def test_cloud_deposits_survive_a_restart(tmp_path):
@@ -573,3 +566,111 @@ def test_cloud_deposits_survive_a_restart(tmp_path):
     subprocess.run(["icoUncoupledKinematicParcelFoam", "-case", gas["directory"]],
                    check=True, capture_output=True)
     assert_deposit_run(gas, steps * dt)
+
+
+# ------------------------------------------------- a deposit in a corner
+
+EPS = 1e-4 * D / 2    # the corner deposits' gap to the left wall [m]
+T_CA, T_CB, T_CC, T_CD = 2.6e-3, 2.9e-3, 4.2e-3, 4.6e-3
+
+
+def corner_gas(directory, steps, dt):
+    """Four spheres of 10 um in a closed 2-D box (walls on all four
+    sides), adhesive walls with deposition on, the pair law as
+    deposit_gas's. A falls at 1 cm/s into the corner of the bottom and left
+    walls, EPS from the left wall, and deposits on the bottom at 2.6 ms; B
+    falls onto A at 1 cm/s and deposits on it at 2.9 ms: a column of two
+    deposits on one wall touching the other. C comes in at 45 degrees
+    (0.1 m/s), meets the bottom wall beside A at 4.2 ms (above the wall's
+    critical speed: it bounces) and is thrown back into A's deposit; D comes
+    in at 6 cm/s, meets B's deposit at its upper right at 4.6 ms and is
+    thrown up against the left wall, slowly (the wall captures it). All
+    within steps of 0.5 ms, none at their ends."""
+    coeffs = copy.deepcopy(cc.PAPER_COEFFS)
+    coeffs.update(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": JNC})
+    coeffs["walls"] = walls_with(deposition="on")
+    gas = hdg.make_case(str(directory), n=4, phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls="box", cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    z = gas["positions"][0, 2]
+    r = D / 2
+    s45 = math.sqrt(0.5)
+    xa = r + EPS
+    c_touch = np.array([3.2 * r, r])                  # C's centre on the bottom wall
+    uc = 0.1 * np.array([-s45, -s45])
+    d_touch = np.array([xa + r, 3 * r + math.sqrt(3) * r])   # on B, 60 degrees up
+    ud = np.array([-0.06, -0.015])
+    x = np.array([[xa, r + 0.01 * T_CA], [xa, 3 * r + 0.01 * T_CB],
+                  c_touch - uc * T_CC, d_touch - ud * T_CD])
+    U = np.array([[0, -0.01], [0, -0.01], uc, ud])
+    hdg.write_cloud(gas["directory"], np.column_stack([x, np.full(4, z)]),
+                    np.column_stack([U, np.zeros(4)]), D, gas["density"])
+    gas["expected_deposits"] = np.array([[T_CA, xa, r, z], [T_CB, xa, 3 * r, z]])
+    return gas
+
+
+def output_deposits(directory, time):
+    """The deposits' centres (k, 3) and patches in the cloud's output
+    properties at ``time``."""
+    path = os.path.join(directory, time, "uniform", "lagrangian", "kinematicCloud",
+                        "kinematicCloudOutputProperties")
+    text = open(path).read()
+    m = re.search(r"depositPositions\s+\d+\s*\((.*?)\)\s*;", text, re.S)
+    x = np.array(m.group(1).replace("(", " ").replace(")", " ").split(), float)
+    patches = re.search(r"depositPatches\s+\d+\s*\(([^)]*)\)", text).group(1).split()
+    return x.reshape(-1, 3), patches
+
+
+def test_cloud_deposit_in_a_corner(tmp_path):
+    """corner_gas, every step written: A and B deposit where and when they
+    touched, a column on the bottom wall touching the left one; C bounces
+    off the bottom wall and off A's deposit and stays in flight, moving
+    away; D, thrown off B's deposit, is captured by the left wall, a
+    deposit of that patch. At every write no particle in flight is in a
+    wall or in a deposit, the deposits are where they were fixed (the
+    output properties hold deposits.dat's numbers), each touches a wall or
+    an earlier deposit and none overlaps another, and the books hold: in
+    flight plus deposited is the four particles, their mass to 1e-12."""
+    steps, dt = 14, 0.5e-3
+    gas = corner_gas(tmp_path / "corner", steps, dt)
+    hdg.run_case(gas["directory"])
+    L, r, m = gas["L"], D / 2, gas["mass"]
+    dep = pd.read_deposits(gas["directory"])
+    assert list(dep["patch"]) == ["bottom", "bottom", "left"]
+    np.testing.assert_allclose(dep["time"][:2], gas["expected_deposits"][:, 0], rtol=1e-9)
+    np.testing.assert_allclose(dep["x"][:2], gas["expected_deposits"][:, 1:], rtol=0,
+                               atol=1e-9 * L)
+    # D on the left wall, above B
+    assert abs(dep["x"][2, 0] - r) < 1e-9 * r and dep["x"][2, 1] > 5 * r
+    for k, x in enumerate(dep["x"]):
+        gap = min(x[0], x[1], L - x[0], L - x[1]) - r
+        between = np.linalg.norm(dep["x"][:k] - x, axis=1) - 2 * r
+        assert abs(gap) < 1e-9 * r or np.any(np.abs(between) < 1e-9 * r), k
+        others = np.delete(np.linalg.norm(dep["x"] - x, axis=1), k)
+        assert np.all(others >= 2 * r * (1 - 1e-9))
+    dat = collisions_dat(gas["directory"])
+    assert dat["bottomDepositions"] == 2 and dat["leftDepositions"] == 1
+    assert dat["wallCollisions"] == 3 and dat["wallCaptures"] == 2
+    # A and C on the bottom wall, D on the left one
+    assert (dat["bottomWallCollisions"], dat["leftWallCollisions"]) == (2, 1)
+    assert dat["topWallCollisions"] == dat["rightWallCollisions"] == 0
+    times = fl.cloud_times(gas["directory"])
+    assert len(times) == steps + 1
+    for name in times[1:]:
+        t = float(name)
+        cloud = fl.read_cloud(gas["directory"], name)
+        fixed = dep["time"] <= t + 1e-12
+        x_out, patches = output_deposits(gas["directory"], name)
+        np.testing.assert_array_equal(x_out, dep["x"][fixed])
+        assert patches == list(dep["patch"][fixed])
+        assert cloud["n"] + fixed.sum() == 4
+        in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
+        assert abs(in_flight + m * fixed.sum() - 4 * m) <= 1e-12 * 4 * m
+        for x in cloud["positions"]:
+            assert min(x[0], x[1], L - x[0], L - x[1]) >= r * (1 - 1e-9), (name, x)
+            assert np.all(np.linalg.norm(dep["x"][fixed] - x, axis=1) >= 2 * r * (1 - 1e-9))
+    cloud = fl.read_cloud(gas["directory"], times[-1])
+    # C, left in flight, moving away from the corner
+    assert cloud["n"] == 1 and cloud["U"][0, 0] > 0 and cloud["U"][0, 1] > 0

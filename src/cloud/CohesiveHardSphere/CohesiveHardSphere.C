@@ -1189,6 +1189,22 @@ Foam::CohesiveHardSphere<CloudType>::depositingPatches() const
 
 
 template<class CloudType>
+Foam::labelList
+Foam::CohesiveHardSphere<CloudType>::wallPatches() const
+{
+    DynamicList<label> walls;
+    for (const polyPatch& patch : this->owner().mesh().boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            walls.append(patch.index());
+        }
+    }
+    return labelList(walls);
+}
+
+
+template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::addDeposits(const scalar dt)
 {
     if (Pstream::parRun())
@@ -1418,6 +1434,10 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
     repeats_ += step.repeats;
     wallCollisions_ += step.wallCollisions;
     wallCaptures_ += step.wallCaptures;
+    forAllConstIters(step.patchWallCollisions, iter)
+    {
+        patchWallCollisions_[iter.key()] += iter.val();
+    }
 
     const label nParcels = returnReduce(this->owner().size(), sumOp<label>());
 
@@ -1463,6 +1483,10 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
             os  << tab << patchDepositions_[patchi] << tab
                 << patchDepositedMass_[patchi];
         }
+        for (const label patchi : wallPatches())
+        {
+            os  << tab << patchWallCollisions_[patchi];
+        }
         os  << endl;
     }
 
@@ -1474,6 +1498,7 @@ void Foam::CohesiveHardSphere<CloudType>::writeCounts
         this->setModelProperty("repeats", repeats_);
         this->setModelProperty("wallCollisions", wallCollisions_);
         this->setModelProperty("wallCaptures", wallCaptures_);
+        this->setModelProperty("patchWallCollisions", patchWallCollisions_);
         if (depositingPatches().size())
         {
             List<vector> x(deposits_.size());
@@ -1570,6 +1595,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     this->getModelProperty("repeats", repeats_);
     this->getModelProperty("wallCollisions", wallCollisions_);
     this->getModelProperty("wallCaptures", wallCaptures_);
+    this->getModelProperty("patchWallCollisions", patchWallCollisions_);
+    patchWallCollisions_.resize(owner.mesh().boundaryMesh().size(), label(0));
 
     readWalls();
     readDeposits();
@@ -1609,6 +1636,11 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
             const word& name = owner.mesh().boundaryMesh()[patchi].name();
             os  << tab << name << "Depositions" << tab
                 << name << "DepositedMass";
+        }
+        for (const label patchi : wallPatches())
+        {
+            os  << tab << owner.mesh().boundaryMesh()[patchi].name()
+                << "WallCollisions";
         }
         os  << endl;
 
@@ -1737,6 +1769,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     }
 
     reduce(counts.approachSpeed, sumOp<scalar>());
+    Pstream::mapCombineGather(counts.patchWallCollisions, plusEqOp<label>());
+    Pstream::mapCombineScatter(counts.patchWallCollisions);
 
     addDeposits(dt);
     reduce(counts.depositions, sumOp<label>());

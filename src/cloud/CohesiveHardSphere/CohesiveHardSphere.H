@@ -66,7 +66,8 @@ Description
     Every parcel must be one particle (parcelBasisType fixed, nParticle 1).
 
     Cumulative counts of collisions, bounces, agglomerations, repeats (the
-    paper reading of Eq. 21) and wall collisions are written every step to
+    paper reading of Eq. 21) and wall collisions (also by wall patch, the
+    last columns) are written every step to
     postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat,
     summarised in the log and kept in the cloud's output properties, so a
     restarted run continues them.
@@ -236,6 +237,9 @@ private:
         //- Cumulative depositions and deposited mass, by patch
         labelList patchDepositions_;
         scalarList patchDepositedMass_;
+
+        //- Cumulative wall collisions, by patch
+        labelList patchWallCollisions_;
 
         //- postProcessing/.../deposits.dat: time, patch, position, diameter
         autoPtr<OFstream> depositsFile_;
@@ -413,6 +417,9 @@ private:
 
         //- Wall patches whose law deposits
         labelList depositingPatches() const;
+
+        //- The wall patches
+        labelList wallPatches() const;
 
         //- Stop when the step's parcel and mass books do not hold: the
         //  parcels after against those before less the agglomerations,

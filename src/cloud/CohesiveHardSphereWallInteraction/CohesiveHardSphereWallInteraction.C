@@ -53,6 +53,12 @@ bool Foam::CohesiveHardSphereWallInteraction<CloudType>::correct
 {
     if (!isA<wallPolyPatch>(pp))
     {
+        // v1912 asks about constraint patches (cyclic, empty, symmetry,
+        // wedge) too: the tracking's own
+        if (polyPatch::constraintType(pp.type()))
+        {
+            return false;
+        }
         keepParticle = false;
         return true;
     }

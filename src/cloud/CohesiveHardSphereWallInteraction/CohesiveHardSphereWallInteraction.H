@@ -25,7 +25,8 @@ Description
     finds where its surface met the wall and lets the wall law decide the
     outcome, as for a particle that touched the wall with its surface only.
 
-    A particle that reaches a patch that is not a wall escapes.
+    A particle that reaches a patch that is not a wall escapes; cyclic,
+    empty, symmetry and wedge patches are the tracking's own.
 
     Usage, in constant/kinematicCloudProperties, subModels (no coefficients
     of its own; it needs collisionModel cohesiveHardSphere, whose

@@ -102,6 +102,21 @@ Foam::boundBox Foam::stepCollisions::pathBox
 }
 
 
+Foam::boundBox Foam::stepCollisions::fixedBox
+(
+    const label d,
+    const scalar t
+) const
+{
+    // At rest, it moves at -gridU_ in the grid's frame
+    const sphere& s = fixed_[d];
+    const point x0(s.x - gridU_*t);
+    const point x1(s.x - gridU_*deltaT_);
+    const vector rr(s.r, s.r, s.r);
+    return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+}
+
+
 void Foam::stepCollisions::neighboursOf
 (
     const label i,
@@ -314,8 +329,7 @@ void Foam::stepCollisions::deposit
     ++counts_.depositions;
     counts_.depositedMass += s.m;
 
-    const vector rr(s.r, s.r, s.r);
-    const boundBox box(s.x - rr, s.x + rr);
+    const boundBox box(fixedBox(d, t));
     items_.append(image{-1 - d, Zero});
     grid_.add(box);
 
@@ -484,6 +498,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
     const wallFace& wf = source_.walls()[ev.wall];
     const vector& n = wf.normal;
     ++counts_.wallCollisions;
+    ++counts_.patchWallCollisions(wf.patch);
     if (log_)
     {
         log_->events.append(eventRecord{t, a, -1, ev.wall, false});
@@ -662,10 +677,8 @@ void Foam::stepCollisions::run
     }
     forAll(fixed_, d)
     {
-        const sphere& s = fixed_[d];
-        const vector rr(s.r, s.r, s.r);
         items_.append(image{-1 - d, Zero});
-        startBoxes_.append(boundBox(s.x - rr, s.x + rr));
+        startBoxes_.append(fixedBox(d, 0));
     }
     grid_.reset(startBoxes_);
 

@@ -76,6 +76,7 @@ SourceFiles
 #include "PtrList.H"
 #include "sweptBoxGrid.H"
 #include "DynamicList.H"
+#include "Map.H"
 #include "pointField.H"
 
 #include <queue>
@@ -144,6 +145,9 @@ public:
             label agglomerations = 0;
             label repeats = 0;
             label wallCollisions = 0;
+
+            //- Wall collisions by the index of the face's patch
+            Map<label> patchWallCollisions;
 
             //- Wall collisions that the wall law captured
             label wallCaptures = 0;
@@ -335,6 +339,10 @@ private:
         //- Box that sphere i sweeps from time t to the end of the step, in
         //  the grid's frame
         boundBox pathBox(const label i, const scalar t) const;
+
+        //- Box of deposit d from time t to the end of the step, in the
+        //  grid's frame
+        boundBox fixedBox(const label d, const scalar t) const;
 
 
         //- The live spheres that sphere i may meet from time t on (given or
