@@ -191,7 +191,7 @@ def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=Non
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None, ranks=1, velocity="fluid", height=None):
+                 coeffs=None, ranks=1, velocity="fluid", height=None, walls="elastic"):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
@@ -199,9 +199,10 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
     (write_poiseuille), particles started with the fluid's velocity (so the
     soft sphere's sub-cycle count, set by the fastest particle, is steady
     from the first step). ``height``: the channel's H [m] (caseSetup's
-    default if None). Runs blockMesh."""
+    default if None). ``walls``: caseSetup's -walls (elastic: the paper's;
+    adhesive: the wall law, deposition on). Runs blockMesh."""
     nx = max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
-    common = ["-particles", str(n), "-velocity", velocity]
+    common = ["-particles", str(n), "-velocity", velocity, "-walls", walls]
     if height:
         common += ["-H", repr(height)]
     v0 = caseSetup.derive(caseSetup.parser().parse_args(common))

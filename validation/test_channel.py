@@ -20,6 +20,7 @@ import pytest
 import checkPoiseuille as cp
 import foam_lagrangian as fl
 import plotCollisions as pc
+import plotDeposition as pd
 import plotParticles as pp
 
 TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
@@ -165,6 +166,33 @@ def test_coupled_case_is_the_particle_case_coupled(tmp_path):
     assert "( 0 0 0.009375 )" in expand(dest / "flow", "system/blockMeshDict")
 
 
+def test_walls_option_selects_the_wall_law(tmp_path):
+    """-walls adhesive (default elastic: the paper's walls, no walls
+    dictionary, standardWallInteraction as before): the walls dictionary of
+    10 um quartz on steel with the pair's cohesion law, the hand-off patch
+    interaction, deposition on; the options reach it."""
+    dest = tutorial_copy(tmp_path)
+    part = dest / "particles"
+    assert case_setup(dest, "-quiet").returncode == 0
+    cloud = expand(part, "constant/kinematicCloudProperties")
+    assert not re.search(r"\bwalls\s*\{", entries_text(cloud, "cohesiveHardSphereCoeffs"))
+    assert entries(cloud, "subModels")["patchInteractionModel"] == "standardWallInteraction"
+    assert entries(cloud, "standardWallInteractionCoeffs") == {"type": "rebound", "e": "1",
+                                                                "mu": "0"}
+    assert case_setup(dest, "-quiet", "-walls", "adhesive", "-cohesion", "hertzDMT",
+                      "-wallA", "2e-19").returncode == 0
+    cloud = expand(part, "constant/kinematicCloudProperties")
+    assert entries(cloud, "subModels")["patchInteractionModel"] == "cohesiveHardSphere"
+    assert "standardWallInteractionCoeffs" not in cloud
+    walls = entries(cloud, "walls")
+    assert walls == {"e": "0.9", "f": "0.15", "cohesion": "hertzDMT", "deposition": "on",
+                     "roughness": "0"}
+    law = entries(entries_text(cloud, "walls"), "hertzDMTCoeffs")
+    assert {k: float(v) for k, v in law.items()} == {"A": 2e-19, "E": 2e11, "nu": 0.3}
+    proc = case_setup(dest, "-walls", "adhesive", "-wallPoisson", "0.5")
+    assert proc.returncode == 2 and "wall Poisson ratio" in proc.stderr
+
+
 # --------------------------------------------------------- checkPoiseuille
 
 @pytest.fixture(scope="module")
@@ -249,6 +277,72 @@ def test_plot_collisions_without_counters_says_so(tmp_path):
     assert "Traceback" not in proc.stderr
 
 
+# ---------------------------------------------------------- plotDeposition
+
+def write_deposition(case, start, counters, deposits):
+    """collisions.dat with the columns of depositing patches top and bottom,
+    and deposits.dat, in the start folder ``start``."""
+    d = case / "postProcessing" / "kinematicCloud" / "cohesiveHardSphere" / start
+    d.mkdir(parents=True)
+    names = ["collisions", "bounces", "agglomerations", "repeats", "wallCollisions", "parcels",
+             "wallCaptures", "topDepositions", "topDepositedMass", "bottomDepositions",
+             "bottomDepositedMass"]
+    (d / "collisions.dat").write_text(
+        "# cohesiveHardSphere collisions, cumulative\n# Time\t" + "\t".join(names) + "\n"
+        + "".join("\t".join("%.17g" % v for v in r) + "\n" for r in counters))
+    (d / "deposits.dat").write_text(
+        "# Deposits of cloud kinematicCloud as they were fixed\n# time\tpatch\tx\ty\tz\td\n"
+        + "".join("%.17g\t%s\t%.17g\t%.17g\t%.17g\t%.17g\n" % r for r in deposits))
+
+
+def test_deposition_is_read_over_restarts_and_drawn(tmp_path):
+    """Made-up output of a 1 mm x 0.25 mm channel (walls at y = 0 and
+    0.25 mm) restarted at t = 2: the restart's deposits and counters replace
+    the first run's after 2; the flux per unit length and time by hand."""
+    case = tmp_path / "case"
+    mesh = case / "constant" / "polyMesh"
+    mesh.mkdir(parents=True)
+    corners = [(x, y, z) for z in (0, 1e-5) for y in (0, 2.5e-4) for x in (0, 1e-3)]
+    (mesh / "points").write_text(
+        "FoamFile { version 2.0; format ascii; class vectorField; object points; }\n"
+        "%d\n(\n%s)\n" % (len(corners), "".join("(%g %g %g)\n" % c for c in corners)))
+    m = 2200 * np.pi / 6 * D ** 3
+    r = D / 2
+    write_deposition(case, "0", [(1, 0, 0, 0, 0, 1, 2, 9, 0, 0, 1, m), (2, 0, 0, 0, 0, 2, 2, 8, 0, 0, 2, 2 * m),
+                                 (3, 0, 0, 0, 0, 3, 3, 7, 1, m, 2, 2 * m)],
+                     [(0.5, "bottom", 1e-4, r, 5e-6, D), (1.5, "bottom", 1.2e-4, r, 5e-6, D),
+                      (2.5, "top", 9e-4, 2.5e-4 - r, 5e-6, D)])
+    # restarted from the write at t = 2: a deposit on the top wall at 2.2
+    write_deposition(case, "2", [(3, 0, 0, 0, 0, 3, 3, 7, 1, m, 2, 2 * m),
+                                 (4, 0, 0, 0, 0, 3, 3, 7, 1, m, 2, 2 * m)],
+                     [(2.2, "top", 8e-4, 2.5e-4 - r, 5e-6, D)])
+    dep = pd.read_deposits(str(case))
+    np.testing.assert_array_equal(dep["time"], [0.5, 1.5, 2.2])
+    assert list(dep["patch"]) == ["bottom", "bottom", "top"] and dep["folders"] == ["0", "2"]
+    res = pd.deposition(str(case), bins=4, window=5e-5)
+    assert res["duration"] == 4 and res["length"] == 1e-3
+    top, bottom = res["walls"]
+    assert (top["patch"], top["count"], top["mass"], top["side"]) == ("top", 1, m, -1)
+    assert (bottom["patch"], bottom["count"], bottom["side"]) == ("bottom", 2, 1)
+    assert top["y_wall"] == 2.5e-4 and bottom["y_wall"] == 0
+    # two deposits in the first quarter (0.25 mm) over 4 s: 2/(2.5e-4 * 4)
+    np.testing.assert_allclose(bottom["flux"], [2 / (2.5e-4 * 4), 0, 0, 0], rtol=1e-12)
+    np.testing.assert_allclose(top["flux"], [0, 0, 0, 1 / (2.5e-4 * 4)], rtol=1e-12)
+    assert bottom["mean_flux"] == pytest.approx(2 / (1e-3 * 4), rel=1e-12)
+    assert bottom["window"] == 1e-4 and top["window"] == 8e-4
+    assert pd.densest_window([0.0, 0.7, 0.8, 0.9, 2.0], 0.25) == 0.7
+    out = tmp_path / "deposition.png"
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotDeposition.py"),
+                           str(case), "--bins", "4", "-o", str(out)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0 and out.stat().st_size > 10000, proc.stderr
+    assert "bottom: 2 depositions" in proc.stdout and "top: 1 depositions" in proc.stdout
+    proc = subprocess.run([sys.executable, os.path.join(SCRIPTS, "plotDeposition.py"),
+                           str(tmp_path)], capture_output=True, text=True)
+    assert proc.returncode == 1 and "deposits.dat" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
 # ----------------------------------------------------------- plotParticles
 
 def write_cloud(case, time, x, d):
@@ -312,11 +406,18 @@ def reduced_channel(tmp_path_factory):
 
 def check_books(case, n0, proc):
     """The particle run's invariants: particle mass conserved to 1e-12 and
-    the parcels N0 - agglomerations at every write; counters that never
-    decrease, agglomerations never above collisions; no particle lost or
-    outside the channel; the printed totals (of the figures) the run's own.
-    Returns the counters and the write times."""
+    the parcels N0 - agglomerations at every write (less the deposits, and
+    the mass in flight plus the deposited mass, when the walls deposit);
+    counters that never decrease, agglomerations never above collisions; no
+    particle lost or outside the channel; the printed totals (of the
+    figures) the run's own. Returns the counters and the write times."""
     c = pc.read_collisions(case)
+    deposited = np.zeros_like(c["time"])
+    deposited_mass = np.zeros_like(c["time"])
+    for patch in ("top", "bottom"):
+        if patch + "Depositions" in c:
+            deposited += c[patch + "Depositions"]
+            deposited_mass += c[patch + "DepositedMass"]
     books = np.column_stack([c["collisions"], c["bounces"], c["agglomerations"],
                              c["repeats"], c["wallCollisions"]])
     assert np.all(np.diff(books, axis=0) >= 0)
@@ -331,9 +432,9 @@ def check_books(case, n0, proc):
         t = fl.time_value(name)
         k = np.argmin(np.abs(c["time"] - t))
         assert abs(c["time"][k] - t) < 1e-9
-        assert cloud["n"] == n0 - c["agglomerations"][k] == c["parcels"][k]
+        assert cloud["n"] == n0 - c["agglomerations"][k] - deposited[k] == c["parcels"][k]
         mass = (cloud["rho"] * np.pi * cloud["d"] ** 3 / 6).sum()
-        assert abs(mass / mass0 - 1) < 1e-12
+        assert abs((mass + deposited_mass[k]) / mass0 - 1) < 1e-12
         x, r = cloud["positions"], cloud["d"] / 2
         assert np.all((x[:, 0] >= 0) & (x[:, 0] <= L))
         assert np.all((x[:, 1] >= r * (1 - 1e-9)) & (x[:, 1] <= H - r * (1 - 1e-9)))
@@ -377,6 +478,26 @@ def test_the_reduced_channel_runs_and_keeps_its_books(reduced_channel):
     proc = subprocess.run(["./Allrun"] + REDUCED[:2] + ["-particles", "20", "-endTime",
                           "0.0001"], cwd=dest, capture_output=True, text=True)
     assert proc.returncode == 0 and "developed before" in proc.stdout, proc.stdout
+
+
+def test_the_reduced_adhesive_channel_keeps_its_books(reduced_channel):
+    """./Allrun -walls adhesive, reduced (REDUCED, from the same developed
+    flow): the wall law's hand-off patch interaction leaves the cyclic ends
+    to the tracking (it once removed every particle that crossed them) and
+    the run keeps its books with deposits counted (check_books); the
+    deposition figure is drawn (no deposits yet at 1 ms: the first of the
+    full channel come after 1 ms)."""
+    dest, _ = reduced_channel
+    proc = subprocess.run(["./Allrun"] + REDUCED + ["-walls", "adhesive"], cwd=dest,
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    case = str(dest / "particles")
+    log = open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read()
+    assert "Selecting patch interaction model cohesiveHardSphere" in log
+    c, times = check_books(case, N0, proc)
+    assert "topDepositions" in c and "bottomDepositions" in c
+    assert (dest / "deposition.png").stat().st_size > 10000
+    assert "top: %d depositions" % c["topDepositions"][-1] in proc.stdout
 
 
 def test_the_reduced_coupled_channel_keeps_its_books(reduced_channel):

@@ -154,6 +154,26 @@ def parser():
     opt(g, "minGap", type=_nonnegative, default=0.0, metavar="M",
         help="least surface gap between injected particles and to walls [m]")
 
+    g = p.add_argument_group("walls (stage b); the wall defaults are 10 um quartz on steel")
+    opt(g, "walls", choices=("elastic", "adhesive"), default="elastic",
+        help="elastic: the paper's smooth elastic walls (restitution 1, no "
+        "friction, no adhesion); adhesive: the wall law with the values below, "
+        "the pair's cohesion law, and deposition.png (scripts/plotDeposition.py)")
+    opt(g, "wallA", type=_nonnegative, default=1.7e-19, metavar="J",
+        help="particle-wall Hamaker constant [J]: sqrt(A_quartz A_steel), "
+        "1e-19 J and 3e-19 J")
+    opt(g, "wallE", type=_positive, default=2e11, metavar="PA",
+        help="the wall's Young's modulus [Pa] (steel)")
+    opt(g, "wallPoisson", type=float, default=0.3, metavar="NU",
+        help="the wall's Poisson ratio [-] (steel)")
+    opt(g, "wallRestitution", type=_nonnegative, default=0.9, metavar="E",
+        help="particle-wall normal restitution [-]")
+    opt(g, "wallFriction", type=_nonnegative, default=0.15, metavar="F",
+        help="particle-wall friction coefficient [-]")
+    opt(g, "deposition", choices=("on", "off"), default="on",
+        help="on: a particle the wall captures is fixed there, a deposit; "
+        "off: it is counted and stays in flight")
+
     g = p.add_argument_group("particle run")
     opt(g, "endTime", type=_positive, default=0.005, metavar="S", help="end time [s]")
     opt(g, "deltaT", type=_positive, default=None, metavar="S",
@@ -219,6 +239,9 @@ def derive(a):
         "tangentialCriterion": a.tangentialCriterion, "cohesion": a.cohesion,
         "agglomeration": a.agglomeration,
         "injectionVelocity": a.velocity, "minGap": a.minGap,
+        "wallType": a.walls, "wallA": a.wallA, "wallE": a.wallE,
+        "wallPoisson": a.wallPoisson, "wallRestitution": a.wallRestitution,
+        "wallFriction": a.wallFriction, "deposition": a.deposition,
         "cloudEndTime": a.endTime, "cloudDeltaT": deltaT,
         "cloudWriteInterval": writeInterval, "cloudMaxCo": a.maxCo,
         "nProcs": a.np,
@@ -246,6 +269,13 @@ def check(v):
         errors.append("restitution e = %g is above 1" % v["restitution"])
     if v["cohesion"] == "hertzDMT" and v["restitution"] == 0:
         errors.append("cohesion hertzDMT needs e > 0: no finite damping gives e = 0")
+    if v["wallType"] == "adhesive":
+        if not -1 < v["wallPoisson"] < 0.5:
+            errors.append("wall Poisson ratio %g is outside (-1, 0.5)" % v["wallPoisson"])
+        if v["wallRestitution"] > 1:
+            errors.append("wall restitution %g is above 1" % v["wallRestitution"])
+        if v["cohesion"] == "hertzDMT" and v["wallRestitution"] == 0:
+            errors.append("cohesion hertzDMT needs a wall restitution > 0")
     if v["dParticle"] + 2 * v["minGap"] >= v["H"] / 2:
         errors.append("particles of d = %g m do not fit the channel of H = %g m"
                       % (v["dParticle"], v["H"]))
@@ -371,6 +401,16 @@ def parameters_text(v, command, particles):
             _entry("cohesion", v["cohesion"], "hamakerContact | hertzDMT | none"),
             _entry("hamakerA", number(v["hamakerA"]), "Hamaker constant [J]"),
             "",
+            "// The walls: elastic, the paper's; adhesive, the wall law (walls in",
+            "// cohesiveHardSphereCoeffs, the pair's cohesion law) with these values",
+            _entry("wallType", v["wallType"], "elastic | adhesive"),
+            _entry("wallA", number(v["wallA"]), "particle-wall Hamaker constant [J]"),
+            _entry("wallE", number(v["wallE"]), "the wall's Young's modulus [Pa]"),
+            _entry("wallPoisson", number(v["wallPoisson"]), "the wall's Poisson ratio [-]"),
+            _entry("wallRestitution", number(v["wallRestitution"]), "e [-]"),
+            _entry("wallFriction", number(v["wallFriction"]), "f [-]"),
+            _entry("deposition", v["deposition"], "on | off"),
+            "",
             "// The particle run (../particles: icoUncoupledKinematicParcelFoam,",
             "// ../coupled: DPMFoam): %.3g cells per step at the centreline;"
             % v["cellsPerStep"],
@@ -437,6 +477,14 @@ def main(argv=None):
               "centreline), written every %s s"
               % (number(v["cloudEndTime"]), number(v["cloudDeltaT"]), v["cellsPerStep"],
                  number(v["cloudWriteInterval"])))
+        if v["wallType"] == "adhesive":
+            print("Walls: adhesive (%s, A = %s J, E = %s Pa, nu = %s, e = %s, f = %s), "
+                  "deposition %s"
+                  % (v["cohesion"], number(v["wallA"]), number(v["wallE"]),
+                     number(v["wallPoisson"]), number(v["wallRestitution"]),
+                     number(v["wallFriction"]), v["deposition"]))
+        else:
+            print("Walls: elastic (the paper's: restitution 1, no friction, no adhesion)")
     return 0
 
 
