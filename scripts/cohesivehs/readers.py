@@ -479,21 +479,14 @@ def _read_one(path):
         raise CollisionsError("%s: rows of %d values for %d columns"
                               % (path, len(rows[0]), len(names)))
     data = np.array(rows, dtype=float).reshape(-1, len(names))
-    return {c: data[:, names.index(c)] for c in COLUMNS}
+    return {c: data[:, k] for k, c in enumerate(names)}
 
 
-def read_collisions(case, cloud="kinematicCloud"):
-    """The counters of ``case`` in time order, over all start-time folders.
-
-    Returns a dict of float arrays keyed by the column names (``Time``,
-    ``collisions``, ``bounces``, ``agglomerations``, ``repeats``,
-    ``wallCollisions``, ``parcels``), plus ``time`` (= ``Time``) and
-    ``fraction`` (agglomerations/collisions, NaN where there are none yet)
-    and ``folders`` (the start-time folders read). Raises CollisionsError
-    when the case has no collisions.dat.
-    """
-    if not os.path.isdir(case):
-        raise CollisionsError("no such case directory: %s" % case)
+def output_folders(case, cloud, filename):
+    """(base, [(start time, name), ...]): the model's output folder
+    postProcessing/<cloud>/cohesiveHardSphere of ``case`` and its start-time
+    folders that hold ``filename``, in time order (a restart writes one per
+    start time)."""
     base = os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere")
     folders = []
     if os.path.isdir(base):
@@ -502,20 +495,40 @@ def read_collisions(case, cloud="kinematicCloud"):
                 t = float(name)
             except ValueError:
                 continue
-            if os.path.isfile(os.path.join(base, name, "collisions.dat")):
+            if os.path.isfile(os.path.join(base, name, filename)):
                 folders.append((t, name))
+    return base, sorted(folders)
+
+
+def read_collisions(case, cloud="kinematicCloud"):
+    """The counters of ``case`` in time order, over all start-time folders.
+
+    Returns a dict of float arrays keyed by the column names (``Time``,
+    ``collisions``, ``bounces``, ``agglomerations``, ``repeats``,
+    ``wallCollisions``, ``parcels``, and any further columns that every
+    folder's header names: ``wallCaptures``, ``<patch>Depositions``,
+    ``<patch>DepositedMass``, ``<patch>WallCollisions``), plus ``time``
+    (= ``Time``) and ``fraction`` (agglomerations/collisions, NaN where
+    there are none yet) and ``folders`` (the start-time folders read).
+    Raises CollisionsError when the case has no collisions.dat.
+    """
+    if not os.path.isdir(case):
+        raise CollisionsError("no such case directory: %s" % case)
+    base, folders = output_folders(case, cloud, "collisions.dat")
     if not folders:
         raise CollisionsError(
             "%s has no postProcessing/%s/cohesiveHardSphere/<startTime>/collisions.dat: "
             "run the case first (with collisionModel cohesiveHardSphere)" % (case, cloud))
-    folders.sort()
     parts = []
     for t, name in folders:
         part = _read_one(os.path.join(base, name, "collisions.dat"))
         # A restart at t replaces whatever the earlier folders hold after t.
-        parts = [{c: p[c][p["Time"] <= t] for c in COLUMNS} for p in parts]
+        parts = [{c: p[c][p["Time"] <= t] for c in p} for p in parts]
         parts.append(part)
-    out = {c: np.concatenate([p[c] for p in parts]) for c in COLUMNS}
+    # Columns beyond COLUMNS (wallCaptures, <patch>Depositions, ...) when
+    # every folder has them
+    names = [c for c in parts[-1] if all(c in p for p in parts)]
+    out = {c: np.concatenate([p[c] for p in parts]) for c in names}
     if len(out["Time"]) == 0:
         raise CollisionsError("%s: the collisions.dat files hold no rows yet" % base)
     out["time"] = out["Time"]
@@ -525,6 +538,51 @@ def read_collisions(case, cloud="kinematicCloud"):
                                    np.nan)
     out["folders"] = [name for t, name in folders]
     return out
+
+
+class DepositionError(RuntimeError):
+    """A case without deposits.dat, or one that cannot be read."""
+
+
+def read_deposits(case, cloud="kinematicCloud"):
+    """The deposits of ``case`` in the order they were fixed, over all start folders.
+
+    Returns a dict: ``time`` (n,), ``patch`` (n,) patch names, ``x`` (n, 3)
+    centres [m], ``d`` (n,) diameters [m], and ``folders`` (the start-time
+    folders read). Raises DepositionError when the case has no deposits.dat.
+    """
+    if not os.path.isdir(case):
+        raise DepositionError("no such case directory: %s" % case)
+    base, folders = output_folders(case, cloud, "deposits.dat")
+    if not folders:
+        raise DepositionError(
+            "%s has no postProcessing/%s/cohesiveHardSphere/<startTime>/deposits.dat: "
+            "run the case first with walls { deposition on; } in cohesiveHardSphereCoeffs"
+            % (case, cloud))
+    rows = []
+    for start, name in folders:
+        # A restart at start replaces whatever the earlier folders hold after it
+        rows = [r for r in rows if r[0] <= start]
+        path = os.path.join(base, name, "deposits.dat")
+        with open(path) as fh:
+            for line in fh:
+                words = line.split()
+                if not words or words[0].startswith("#"):
+                    continue
+                if len(words) != 6:
+                    raise DepositionError("%s: cannot read the line %r" % (path, line.strip()))
+                try:
+                    values = [float(w) for w in words[:1] + words[2:]]
+                except ValueError:
+                    raise DepositionError("%s: cannot read the line %r" % (path, line.strip()))
+                rows.append((values[0], words[1], values[1:4], values[4]))
+    return {
+        "time": np.array([r[0] for r in rows], dtype=float),
+        "patch": np.array([r[1] for r in rows], dtype=object),
+        "x": np.array([r[2] for r in rows], dtype=float).reshape(-1, 3),
+        "d": np.array([r[3] for r in rows], dtype=float),
+        "folders": [name for start, name in folders],
+    }
 
 
 def read_contacts(case, cloud="kinematicCloud"):

@@ -146,6 +146,26 @@ def parser():
     opt(g, "minGap", type=_nonnegative, default=0.0, metavar="M",
         help="least surface gap between injected particles and to walls [m]")
 
+    g = p.add_argument_group("walls (stage b); the wall defaults are 10 um quartz on steel")
+    opt(g, "walls", choices=("elastic", "adhesive"), default="elastic",
+        help="elastic: the paper's smooth elastic walls (restitution 1, no "
+        "friction, no adhesion); adhesive: the wall law with the values below, "
+        "the pair's cohesion law, and deposition.png (scripts/plotDeposition.py)")
+    opt(g, "wallA", type=_nonnegative, default=1.7e-19, metavar="J",
+        help="particle-wall Hamaker constant [J]: sqrt(A_quartz A_steel), "
+        "1e-19 J and 3e-19 J")
+    opt(g, "wallE", type=_positive, default=2e11, metavar="PA",
+        help="the wall's Young's modulus [Pa] (steel)")
+    opt(g, "wallPoisson", type=float, default=0.3, metavar="NU",
+        help="the wall's Poisson ratio [-] (steel)")
+    opt(g, "wallRestitution", type=_nonnegative, default=0.9, metavar="E",
+        help="particle-wall normal restitution [-]")
+    opt(g, "wallFriction", type=_nonnegative, default=0.15, metavar="F",
+        help="particle-wall friction coefficient [-]")
+    opt(g, "deposition", choices=("on", "off"), default="on",
+        help="on: a particle the wall captures is fixed there, a deposit; "
+        "off: it is counted and stays in flight")
+
     g = p.add_argument_group("particle run")
     opt(g, "endTime", type=_positive, default=0.005, metavar="S", help="end time [s]")
     opt(g, "deltaT", type=_positive, default=None, metavar="S",
@@ -211,6 +231,9 @@ def derive(a):
         "tangentialCriterion": a.tangentialCriterion, "cohesion": a.cohesion,
         "agglomeration": a.agglomeration,
         "injectionVelocity": a.velocity, "minGap": a.minGap,
+        "wallType": a.walls, "wallA": a.wallA, "wallE": a.wallE,
+        "wallPoisson": a.wallPoisson, "wallRestitution": a.wallRestitution,
+        "wallFriction": a.wallFriction, "deposition": a.deposition,
         "cloudEndTime": a.endTime, "cloudDeltaT": deltaT,
         "cloudWriteInterval": writeInterval, "cloudMaxCo": a.maxCo,
         "nProcs": a.np,
@@ -238,6 +261,13 @@ def check(v):
         errors.append("restitution e = %g is above 1" % v["restitution"])
     if v["cohesion"] == "hertzDMT" and v["restitution"] == 0:
         errors.append("cohesion hertzDMT needs e > 0: no finite damping gives e = 0")
+    if v["wallType"] == "adhesive":
+        if not -1 < v["wallPoisson"] < 0.5:
+            errors.append("wall Poisson ratio %g is outside (-1, 0.5)" % v["wallPoisson"])
+        if v["wallRestitution"] > 1:
+            errors.append("wall restitution %g is above 1" % v["wallRestitution"])
+        if v["cohesion"] == "hertzDMT" and v["wallRestitution"] == 0:
+            errors.append("cohesion hertzDMT needs a wall restitution > 0")
     if v["dParticle"] + 2 * v["minGap"] >= v["H"] / 2:
         errors.append("particles of d = %g m do not fit the channel of H = %g m"
                       % (v["dParticle"], v["H"]))
@@ -352,6 +382,16 @@ def parameters_text(v, command, particles):
             _entry("cohesion", v["cohesion"], "hamakerContact | hertzDMT | none"),
             _entry("hamakerA", number(v["hamakerA"]), "Hamaker constant [J]"),
             "",
+            "// The walls: elastic, the paper's; adhesive, the wall law (walls in",
+            "// cohesiveHardSphereCoeffs, the pair's cohesion law) with these values",
+            _entry("wallType", v["wallType"], "elastic | adhesive"),
+            _entry("wallA", number(v["wallA"]), "particle-wall Hamaker constant [J]"),
+            _entry("wallE", number(v["wallE"]), "the wall's Young's modulus [Pa]"),
+            _entry("wallPoisson", number(v["wallPoisson"]), "the wall's Poisson ratio [-]"),
+            _entry("wallRestitution", number(v["wallRestitution"]), "e [-]"),
+            _entry("wallFriction", number(v["wallFriction"]), "f [-]"),
+            _entry("deposition", v["deposition"], "on | off"),
+            "",
             "// The particle run (../particles: icoUncoupledKinematicParcelFoam,",
             "// ../coupled: DPMFoam): %.3g cells per step at the centreline;"
             % v["cellsPerStep"],
@@ -418,11 +458,19 @@ def main(argv=None, folder=CHANNEL):
               "centreline), written every %s s"
               % (number(v["cloudEndTime"]), number(v["cloudDeltaT"]), v["cellsPerStep"],
                  number(v["cloudWriteInterval"])))
+        if v["wallType"] == "adhesive":
+            print("Walls: adhesive (%s, A = %s J, E = %s Pa, nu = %s, e = %s, f = %s), "
+                  "deposition %s"
+                  % (v["cohesion"], number(v["wallA"]), number(v["wallE"]),
+                     number(v["wallPoisson"]), number(v["wallRestitution"]),
+                     number(v["wallFriction"]), v["deposition"]))
+        else:
+            print("Walls: elastic (the paper's: restitution 1, no friction, no adhesion)")
     return 0
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None, ranks=1, velocity="fluid", height=None):
+                 coeffs=None, ranks=1, velocity="fluid", height=None, walls="elastic"):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
@@ -430,9 +478,10 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
     (write_poiseuille), particles started with the fluid's velocity (so the
     soft sphere's sub-cycle count, set by the fastest particle, is steady
     from the first step). ``height``: the channel's H [m] (caseSetup's
-    default if None). Runs blockMesh."""
+    default if None). ``walls``: the channel's -walls (elastic: the paper's;
+    adhesive: the wall law, deposition on). Runs blockMesh."""
     nx = max(4, int(round(N_CELLS_X * n / 20000)))
-    common = ["-particles", str(n), "-velocity", velocity]
+    common = ["-particles", str(n), "-velocity", velocity, "-walls", walls]
     if height:
         common += ["-H", repr(height)]
     v0 = derive(parser().parse_args(common))
