@@ -19,7 +19,7 @@ namespace Foam
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 const Foam::dictionary& Foam::cohesionModel::lawCoeffs
 (
@@ -39,6 +39,21 @@ const Foam::dictionary& Foam::cohesionModel::lawCoeffs
     }
     return *dictPtr;
 }
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cohesionModel::cohesionModel
+(
+    const dictionary& coeffs,
+    const word& type
+)
+:
+    coeffDict_(lawCoeffs(coeffs, type))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 
 Foam::scalar Foam::cohesionModel::effectiveModulus

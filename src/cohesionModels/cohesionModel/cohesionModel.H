@@ -18,8 +18,10 @@ Description
     body of infinite mass and radius (m* = m, r* = r); their E and nu are
     then the wall's, and the particle's are given apart (particleMaterial).
 
-    Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs; each
-    law reads its coefficients from a sub-dictionary <law>Coeffs:
+    Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs (or of
+    its walls dictionary); the base holds the selected law's sub-dictionary
+    <law>Coeffs, from which the law reads its coefficients once, in its
+    constructor (as OpenFOAM's PairModel holds its coeffDict):
     \verbatim
     cohesion        hamakerContact;     // none | hamakerContact | hertzDMT | constantImpulse
     hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
@@ -49,6 +51,24 @@ namespace Foam
 
 class cohesionModel
 {
+    // Private data
+
+        //- The law's coefficients, <law>Coeffs; empty for a law without.
+        //  A copy: the wall law selects from per-patch dictionaries that
+        //  do not outlive its construction
+        const dictionary coeffDict_;
+
+
+    // Private Member Functions
+
+        //- The sub-dictionary <law>Coeffs of coeffs; stops if it is missing
+        static const dictionary& lawCoeffs
+        (
+            const dictionary& coeffs,
+            const word& lawName
+        );
+
+
 public:
 
     // Static data
@@ -84,8 +104,12 @@ public:
 
     // Constructors
 
-        //- Construct null
+        //- Construct for a law that reads no coefficients
         cohesionModel() = default;
+
+        //- Construct for the law named type, holding the sub-dictionary
+        //  <type>Coeffs of coeffs (the dictionary that selected the law)
+        cohesionModel(const dictionary& coeffs, const word& type);
 
         //- No copy construct
         cohesionModel(const cohesionModel&) = delete;
@@ -111,17 +135,19 @@ public:
     virtual ~cohesionModel() = default;
 
 
+    // Access
+
+        //- The law's coefficients dictionary, <law>Coeffs
+        const dictionary& coeffDict() const
+        {
+            return coeffDict_;
+        }
+
+
     // Member Functions
 
         //- Names of the laws that can be selected
         static wordList lawNames();
-
-        //- The sub-dictionary <law>Coeffs of coeffs
-        static const dictionary& lawCoeffs
-        (
-            const dictionary& coeffs,
-            const word& lawName
-        );
 
         //- Effective Young's modulus of two spheres of one material,
         //  E* = [2 (1 - nu^2)/E]^-1 [Pa]

@@ -30,9 +30,10 @@ Foam::cohesionModels::constantImpulse::constantImpulse
     const dictionary*
 )
 :
+    cohesionModel(coeffs, typeName),
     Jnc_(0)
 {
-    const dictionary& dict = lawCoeffs(coeffs, typeName);
+    const dictionary& dict = coeffDict();
     coeffReaders::checkKeys(dict, {"Jnc"});
     Jnc_ = coeffReaders::getScalar(dict, "Jnc", coeffReaders::atLeast(0));
 }

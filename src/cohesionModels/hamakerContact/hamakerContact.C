@@ -30,6 +30,7 @@ Foam::cohesionModels::hamakerContact::hamakerContact
     const dictionary* particleMaterial
 )
 :
+    cohesionModel(coeffs, typeName),
     A_(0),
     EEff_(0),
     Dc_(0),
@@ -37,7 +38,7 @@ Foam::cohesionModels::hamakerContact::hamakerContact
 {
     // Read in the body: all five come from one sub-dictionary
     using namespace coeffReaders;
-    const dictionary& dict = lawCoeffs(coeffs, typeName);
+    const dictionary& dict = coeffDict();
 
     checkKeys(dict, {"A", "E", "nu", "Dc", "Ct"});
 

@@ -283,6 +283,7 @@ Foam::cohesionModels::hertzDMT::hertzDMT
     const dictionary* particleMaterial
 )
 :
+    cohesionModel(coeffs, typeName),
     A_(0),
     EEff_(0),
     Dc_(0),
@@ -298,7 +299,7 @@ Foam::cohesionModels::hertzDMT::hertzDMT
     lastREff_(-1)
 {
     using namespace coeffReaders;
-    const dictionary& dict = lawCoeffs(coeffs, typeName);
+    const dictionary& dict = coeffDict();
 
     checkKeys(dict, {"A", "E", "nu", "Dc"});
 
