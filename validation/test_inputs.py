@@ -148,7 +148,8 @@ def test_pair_sizes_and_densities_positive(key):
     p = dict(GOOD_PAIR)
     p[key] = -1.0 if key.startswith("rho") else 0.0
     msg = error_of(pairs=[p])
-    assert f"pairs[0]: {key} = " in msg and "must be > 0" in msg
+    assert f"keyword '{key}'" in msg and "pairs/0" in msg
+    assert "outside the allowed range (0, inf)" in msg
 
 
 def test_pair_missing_entry():

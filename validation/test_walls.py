@@ -412,6 +412,17 @@ def test_rough_wall_is_reproducible_from_its_seed():
     assert not np.array_equal(one, rough_run(10, 3, 50, seed=6)[0])
 
 
+@pytest.mark.parametrize("key", ["d", "rho"])
+def test_wall_hit_size_and_density_positive(key):
+    hit = cc.wall_hit(10e-6, DOWN, (0, -0.1, 0))
+    hit[key] = 0.0
+    with pytest.raises(cc.CalculatorError) as info:
+        cc.run_walls(pair_coeffs(), [hit], material=MATERIAL)
+    msg = " ".join(info.value.stderr.split())
+    assert f"Bad value of keyword '{key}'" in msg and "wallHits/0" in msg
+    assert "outside the allowed range (0, inf)" in msg
+
+
 def test_rough_wall_needs_a_seed():
     walls = rough_walls(3)
     del walls["seed"]

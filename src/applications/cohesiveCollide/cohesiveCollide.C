@@ -63,42 +63,28 @@ Description
 #include "cohesiveHardSphereWallLaw.H"
 #include "mathematicalConstants.H"
 #include "applicationIO.H"
+#include "coeffReaders.H"
 
 #include <iostream>
 
 using namespace Foam;
 using namespace Foam::applicationIO;
+using namespace Foam::coeffReaders;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
 {
 
-//- A positive entry of one pair
-scalar positive(const dictionary& pairDict, const word& key, const label pairi)
-{
-    const scalar value = pairDict.get<scalar>(key, keyType::LITERAL);
-    if (!(value > 0))
-    {
-        FatalIOErrorInFunction(pairDict)
-            << "pairs[" << pairi << "]: " << key << " = " << value
-            << " must be > 0" << nl
-            << exit(FatalIOError);
-    }
-    return value;
-}
-
-
 //- One sphere of one pair, from the keys ending in suffix ("1" or "2")
 cohesiveHardSphereLaw::sphere readSphere
 (
     const dictionary& pairDict,
-    const word& suffix,
-    const label pairi
+    const word& suffix
 )
 {
-    const scalar d = positive(pairDict, "d" + suffix, pairi);
-    const scalar rho = positive(pairDict, "rho" + suffix, pairi);
+    const scalar d = getScalar(pairDict, "d" + suffix, above(0));
+    const scalar rho = getScalar(pairDict, "rho" + suffix, above(0));
 
     cohesiveHardSphereLaw::sphere p;
     p.r = d/2;
@@ -117,8 +103,8 @@ cohesiveHardSphereLaw::sphere readWallHit
     vector& n
 )
 {
-    const scalar d = positive(hitDict, "d", hiti);
-    const scalar rho = positive(hitDict, "rho", hiti);
+    const scalar d = getScalar(hitDict, "d", above(0));
+    const scalar rho = getScalar(hitDict, "rho", above(0));
 
     cohesiveHardSphereLaw::sphere p;
     p.r = d/2;
@@ -195,8 +181,8 @@ int main(int argc, char *argv[])
         dictionary pairDict(pairs[pairi]);
         pairDict.name() = dict.name() + "/pairs/" + Foam::name(pairi);
 
-        const cohesiveHardSphereLaw::sphere p1(readSphere(pairDict, "1", pairi));
-        const cohesiveHardSphereLaw::sphere p2(readSphere(pairDict, "2", pairi));
+        const cohesiveHardSphereLaw::sphere p1(readSphere(pairDict, "1"));
+        const cohesiveHardSphereLaw::sphere p2(readSphere(pairDict, "2"));
 
         const scalar distance = mag(p2.x - p1.x);
         const scalar contact = p1.r + p2.r;

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "CohesiveHardSphere.H"
+#include "meshWallFaces.H"
 #include "wallPolyPatch.H"
 #include "PstreamBuffers.H"
 #include "HashTable.H"
@@ -454,27 +455,21 @@ void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
     const polyMesh& mesh = this->owner().mesh();
 
     DynamicList<stepCollisions::wallFace> walls;
-    for (const polyPatch& patch : mesh.boundaryMesh())
+    for (const label facei : meshWallFaces(mesh))
     {
-        if (isA<wallPolyPatch>(patch))
-        {
-            forAll(patch, i)
+        const label patchi = mesh.boundaryMesh().whichPatch(facei);
+        wallOfFace_.insert(facei, walls.size());
+        walls.append
+        (
+            stepCollisions::wallFace
             {
-                const label facei = patch.start() + i;
-                wallOfFace_.insert(facei, walls.size());
-                walls.append
-                (
-                    stepCollisions::wallFace
-                    {
-                        mesh.faceCentres()[facei],
-                        mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
-                        mesh.faces()[facei].points(mesh.points()),
-                        patchLaw_[patch.index()],
-                        patch.index()
-                    }
-                );
+                mesh.faceCentres()[facei],
+                mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
+                mesh.faces()[facei].points(mesh.points()),
+                patchLaw_[patchi],
+                patchi
             }
-        }
+        );
     }
     meshWalls_.transfer(walls);
 }

@@ -9,7 +9,7 @@ License
 #include "RandomNonOverlappingInjection.H"
 #include "coeffReaders.H"
 #include "periodicTranslations.H"
-#include "wallPolyPatch.H"
+#include "meshWallFaces.H"
 #include "treeDataFace.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
@@ -26,15 +26,6 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
     const polyMesh& mesh = this->owner().mesh();
     const periodicTranslations locator(mesh);
 
-    // Wall faces, to keep particles clear of them
-    DynamicList<label> wallFaces;
-    for (const polyPatch& patch : mesh.boundaryMesh())
-    {
-        if (isA<wallPolyPatch>(patch))
-        {
-            wallFaces.append(identity(patch.size(), patch.start()));
-        }
-    }
     // Every processor draws the same candidates in the whole mesh's box and
     // decides them alike, from its own cells and walls and the others'
     const treeBoundBox bb(boundBox(mesh.points(), true));
@@ -42,7 +33,8 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
     treeBb.inflate(1e-4);
     const indexedOctree<treeDataFace> walls
     (
-        treeDataFace(false, mesh, wallFaces),
+        // Wall faces, to keep particles clear of them
+        treeDataFace(false, mesh, meshWallFaces(mesh)),
         treeBb,
         8,
         10,
@@ -53,7 +45,9 @@ void Foam::RandomNonOverlappingInjection<CloudType>::place()
     const Vector<label>& solutionD = mesh.solutionD();
     const point mid(bb.midpoint());
 
-    // Placed particles by bins of the largest reach
+    // Placed particles by bins of the largest reach. Not sweptBoxGrid: its
+    // bins follow a set of boxes known at once, while placement adds one
+    // particle at a time, each tested against those placed before it
     const scalar reach = 2*max(diameters_)/2 + minGap_;
     const point origin(bb.min());
     auto binOf = [&](const point& p, const label di, const label dj, const label dk)
