@@ -494,7 +494,9 @@ SCALING_PHASES = ("gather", "refer", "events", "scatter", "apply", "counters")
 SCALING_COLUMNS = (("N", "ranks", "split", "steps", "timedSteps", "wallPerStep", "speedUp")
                    + tuple("ms_" + ph for ph in SCALING_PHASES)
                    + ("collisions", "agglomerations", "sameAsSerial"))
-_PHASES = re.compile(r"^\s*cohesiveHardSphere: ms((?: [a-z]+ \S+)+)\s*$")
+_TRIGGER = re.compile(r'description\s+"cohesiveHardSphere::(\w+)";\s*calls\s+(\d+);'
+                      r'\s*totalTime\s+(\S+);')
+PROFILING = "\nprofiling { active true; }\n"
 
 
 def run_timed(command, directory, log):
@@ -513,18 +515,39 @@ def run_timed(command, directory, log):
     return stamps
 
 
-def phase_times(log, skip):
-    """Mean milliseconds per step of each phase the debug switch prints
-    (the master's, in a decomposed run), the first ``skip`` steps left out."""
-    steps = []
-    with open(log) as fh:
-        for line in fh:
-            m = _PHASES.match(line)
-            if m:
-                words = m.group(1).split()
-                steps.append(dict(zip(words[::2], map(float, words[1::2]))))
-    steps = steps[skip:]
-    return {ph: sum(st.get(ph, 0.0) for st in steps) / max(1, len(steps))
+def read_profile(path):
+    """{phase: (calls, seconds)} of the cohesiveHardSphere::<phase> triggers
+    in one profiling file (summed where a phase has several parents)."""
+    sums = {}
+    with open(path) as fh:
+        for ph, calls, total in _TRIGGER.findall(fh.read()):
+            c, t = sums.get(ph, (0, 0.0))
+            sums[ph] = (c + int(calls), t + float(total))
+    return sums
+
+
+def phase_times(directory):
+    """Mean milliseconds per step of each phase in OpenFOAM's profiling
+    (<time>/uniform/profiling; the master's, processor0's, in a decomposed
+    run): between the first and the last profile the run wrote, so that the
+    steps up to the first are left out (all steps when it wrote one)."""
+    root = os.path.join(directory, "processor0")
+    if not os.path.isdir(root):
+        root = directory
+    profiles = []
+    for name in os.listdir(root):
+        path = os.path.join(root, name, "uniform", "profiling")
+        try:
+            profiles.append((fl.time_value(name), path))
+        except ValueError:
+            continue
+    profiles = [path for _, path in sorted(profiles) if os.path.exists(path)]
+    if not profiles:
+        raise RuntimeError("no uniform/profiling written in %s" % root)
+    first = read_profile(profiles[0]) if len(profiles) > 1 else {}
+    last = read_profile(profiles[-1])
+    steps = last.get("gather", (0, 0.0))[0] - first.get("gather", (0, 0.0))[0]
+    return {ph: 1e3 * (last.get(ph, (0, 0.0))[1] - first.get(ph, (0, 0.0))[1]) / max(1, steps)
             for ph in SCALING_PHASES}
 
 
@@ -532,8 +555,9 @@ def part_scaling(out, quick):
     """Wall time per step of the channel with cohesiveHardSphere on 1 and 2
     processors (decomposePar in two slabs along the channel, mpirun), at
     20000 and 200000 particles; speed-up against the serial run, whose
-    counters the decomposed one must repeat, and each phase's time from the
-    debug switch (the exchanges are 'refer' and 'scatter'). At 20000 also
+    counters the decomposed one must repeat, and each phase's time from
+    OpenFOAM's profiling over the run's second half, written at its middle
+    and end (the exchanges are 'refer' and 'scatter'). At 20000 also
     on 4 processors (2 2 1), oversubscribed on this 2-core machine: a
     correctness row, its time is not a measurement. The particles start at
     rest: v1912's injection moves a parcel injected with a velocity within
@@ -543,16 +567,23 @@ def part_scaling(out, quick):
     for n in SCALING_SIZES[:1] if quick else SCALING_SIZES:
         skip = 5
         steps = skip + max(100, int((6e6 if not quick else 1e6) / n))
+        steps += steps % 2
         serial = None
         splits = [(1, None), (2, (2, 1, 1))]
         if n == SCALING_SIZES[0]:
             splits.append((4, (2, 2, 1)))
         for ranks, split in splits:
             directory = os.path.join(out, "cases", "scaling", "channel_%d_np%d" % (n, ranks))
-            channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
-                         velocity="zero")
-            with open(os.path.join(directory, "system", "controlDict"), "a") as fh:
-                fh.write("\nDebugSwitches { cohesiveHardSphere 1; }\n")
+            case = channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
+                                velocity="zero")
+            control = os.path.join(directory, "system", "controlDict")
+            with open(control) as fh:
+                text = fh.read()
+            text = _sub(r"(?m)^writeInterval\s+.*;",
+                        "writeInterval   %r;" % (steps // 2 * case["deltaT"]), text,
+                        "controlDict writeInterval")
+            with open(control, "w") as fh:
+                fh.write(text + PROFILING)
             if split:
                 dictionary = os.path.join(directory, "system", "decomposeParDict")
                 with open(dictionary) as fh:
@@ -578,7 +609,7 @@ def part_scaling(out, quick):
                    "collisions": coll, "agglomerations": agg,
                    "sameAsSerial": "" if serial is None else
                    str(coll == serial["collisions"] and agg == serial["agglomerations"])}
-            row.update(("ms_" + ph, t) for ph, t in phase_times(log, skip).items())
+            row.update(("ms_" + ph, t) for ph, t in phase_times(directory).items())
             serial = serial or row
             rows.append(row)
             print("scaling: N %6d  ranks %d  %.4f s per step  speed-up %.2f  collisions %d"
@@ -615,32 +646,35 @@ def _restart_copy(source, directory, model_line):
     return directory
 
 
-def _timed_restart(directory, start, steps, dt, debug=False):
+def _timed_restart(directory, start, steps, dt, profile=False):
     """Run the solver in ``directory`` from time ``start`` for ``steps``
-    steps; returns (s per step after the first 3, peak MB, log path); the
-    times it wrote are removed, so that the next run starts alike."""
+    steps; returns (s per step after the first 3, peak MB, phase_times when
+    ``profile``: written every 3 steps, so that the first 3 are left out);
+    the times it wrote are removed, so that the next run starts alike."""
     control = os.path.join(directory, "system", "controlDict")
     with open(control) as fh:
         text = fh.read()
     text = re.sub(r"(?m)^startFrom\s+\S+;", "startFrom latestTime;", text)
     text = re.sub(r"(?m)^endTime\s+.*;", "endTime %r;" % (start + steps * dt), text)
     text = re.sub(r"(?m)^writeControl\s+.*;", "writeControl    timeStep;", text)
-    text = re.sub(r"(?m)^writeInterval\s+.*;", "writeInterval   %d;" % steps, text)
-    text = re.sub(r"\nDebugSwitches \{[^}]*\}\n", "\n", text)
-    if debug:
-        text += "\nDebugSwitches { cohesiveHardSphere 1; }\n"
+    text = re.sub(r"(?m)^writeInterval\s+.*;",
+                  "writeInterval   %d;" % (3 if profile else steps), text)
+    text = text.replace(PROFILING, "")
+    if profile:
+        text += PROFILING
     with open(control, "w") as fh:
         fh.write(text)
     peak = _run_app(SOLVER, directory)
     log = os.path.join(directory, "log." + SOLVER)
     cost = step_cost(parse_log(log), 3)
+    phases = phase_times(directory) if profile else None
     for name in os.listdir(directory):
         try:
             if float(name) > start * (1 + 1e-9):
                 shutil.rmtree(os.path.join(directory, name))
         except ValueError:
             pass
-    return cost, peak, log
+    return cost, peak, log, phases
 
 
 def part_speed(out, quick, only=None):
@@ -648,7 +682,7 @@ def part_speed(out, quick, only=None):
     from the same start, in runs interleaved none/hard/hard/none/..., the
     fastest of each reported (this machine scatters by 20-30% from run to
     run) with the spread (slowest/fastest), peak memory, and the phases of
-    one more run with the debug switch. The channel of 1 cm (Re 1000,
+    one more run with OpenFOAM's profiling. The channel of 1 cm (Re 1000,
     frozen Poiseuille flow, particles with the fluid's velocity) at 2000,
     20000 and 200000 particles, at the tutorial's step (about 9 diameters at
     the centreline) and at ten times it; the gas at 20000. The start is
@@ -697,11 +731,10 @@ def part_speed(out, quick, only=None):
         peaks = {"none": [], "hard": []}
         for r in range(runs):
             for model in (("none", "hard") if r % 2 == 0 else ("hard", "none")):
-                cost, peak, _ = _timed_restart(cases[model], t0, steps, dt)
+                cost, peak, _, _ = _timed_restart(cases[model], t0, steps, dt)
                 times[model].append(cost)
                 peaks[model].append(peak)
-        _, _, log = _timed_restart(cases["hard"], t0, steps, dt, debug=True)
-        phases = phase_times(log, 3)
+        _, _, log, phases = _timed_restart(cases["hard"], t0, steps, dt, profile=True)
         coll, agg = 0, 0
         with open(log) as fh:
             for line in fh:

@@ -250,3 +250,44 @@ def test_accuracy_summary_errors():
     # the other resolution against the reference's run of its seed
     assert res["collisionError"] == pytest.approx(0.05)
     assert res["sizeError"] == pytest.approx(0.5)
+
+
+def write_profile(path, triggers):
+    """A uniform/profiling file as OpenFOAM v1912 writes it, of the triggers
+    (description, calls, totalTime [s]), below an application trigger."""
+    os.makedirs(os.path.dirname(path))
+    blocks = ["    trigger0\n    {\n        id 0;\n        description \"application::main\";\n"
+              "        calls 1;\n        totalTime 9;\n        childTime 8;\n"
+              "        active true;\n    }\n"]
+    for i, (descr, calls, total) in enumerate(triggers, 1):
+        blocks.append("    trigger%d\n    {\n        id %d;\n        parentId 0;\n"
+                      "        description \"%s\";\n        calls %d;\n        totalTime %r;\n"
+                      "        childTime 0;\n        active false;\n    }\n"
+                      % (i, i, descr, calls, total))
+    with open(path, "w") as fh:
+        fh.write("FoamFile\n{\n    object profiling;\n}\n\nprofiling\n{\n"
+                 + "\n".join(blocks) + "}\n")
+
+
+def test_phase_times_from_the_profiles_written(tmp_path):
+    """Means per step between the first and the last profile the run wrote
+    (the master's, processor0's, in a decomposed run); a phase with two
+    parents summed; one profile alone: the mean over all its steps."""
+    case = tmp_path / "case"
+    root = case / "processor0"
+    write_profile(str(root / "0.003" / "uniform" / "profiling"),
+                  [("cohesiveHardSphere::gather", 3, 0.9), ("cohesiveHardSphere::events", 3, 0.3)])
+    write_profile(str(root / "0.01" / "uniform" / "profiling"),
+                  [("cohesiveHardSphere::gather", 10, 1.6), ("cohesiveHardSphere::events", 6, 0.5),
+                   ("cohesiveHardSphere::events", 4, 0.2), ("cloud::solve", 10, 5.0)])
+    (case / "processor1" / "0.01").mkdir(parents=True)
+    phases = bm.phase_times(str(case))
+    assert set(phases) == set(bm.SCALING_PHASES)
+    assert phases["gather"] == pytest.approx(100.0)       # 0.7 s over 7 steps
+    assert phases["events"] == pytest.approx(400 / 7)
+    assert phases["scatter"] == 0 and phases["refer"] == 0
+    serial = tmp_path / "serial"
+    write_profile(str(serial / "0.01" / "uniform" / "profiling"),
+                  [("cohesiveHardSphere::gather", 10, 1.6)])
+    (serial / "constant").mkdir()
+    assert bm.phase_times(str(serial))["gather"] == pytest.approx(160.0)

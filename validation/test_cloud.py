@@ -20,6 +20,7 @@ import subprocess
 import numpy as np
 import pytest
 
+import benchmark as bm
 import cohesive_collide as cc
 import foam_lagrangian as fl
 import hard_disk_gas as hdg
@@ -463,10 +464,15 @@ def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims):
                         coeffs=copy.deepcopy(cc.PAPER_COEFFS))
     control = os.path.join(gas["directory"], "system", "controlDict")
     with open(control, "a") as fh:
-        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n")
+        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n" + bm.PROFILING)
     hdg.run_case(gas["directory"])
     log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
     assert "tetPositions gives" not in log
-    # the check ran: the debug switch's phase lines, one a step
-    assert log.count("cohesiveHardSphere: ms gather") == 10
+    # the check ran, in every step: the switch's line, and OpenFOAM's
+    # profiling of the phases (the serial run has no scatter)
+    assert "cohesiveHardSphere: debug 2: every gathered position" in log
+    last = fl.cloud_times(gas["directory"])[-1]
+    profile = bm.read_profile(os.path.join(gas["directory"], last, "uniform", "profiling"))
+    assert {ph: calls for ph, (calls, _) in profile.items()} == {
+        ph: 10 for ph in ("gather", "refer", "events", "apply", "counters")}
     assert pc.read_collisions(gas["directory"])["collisions"][-1] > 50

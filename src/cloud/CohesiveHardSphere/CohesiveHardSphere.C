@@ -14,8 +14,7 @@ License
 #include "HashSet.H"
 #include "OStringStream.H"
 #include "mathematicalConstants.H"
-
-#include <chrono>
+#include "profiling.H"
 
 // * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * //
 
@@ -82,41 +81,6 @@ void Foam::CohesiveHardSphere<CloudType>::stepOutcome::clear()
 
 namespace Foam
 {
-
-//- Wall-clock time of the phases of one step, printed when active
-class phaseTimer
-{
-    const bool active_;
-    std::chrono::steady_clock::time_point last_;
-    OStringStream laps_;
-
-public:
-
-    explicit phaseTimer(const bool active)
-    :
-        active_(active),
-        last_(std::chrono::steady_clock::now())
-    {}
-
-    void lap(const char* phase)
-    {
-        if (active_)
-        {
-            const auto now = std::chrono::steady_clock::now();
-            laps_<< ' ' << phase << ' '
-                << 1e3*std::chrono::duration<double>(now - last_).count();
-            last_ = now;
-        }
-    }
-
-    ~phaseTimer()
-    {
-        if (active_)
-        {
-            Info<< "    cohesiveHardSphere: ms" << laps_.str().c_str() << endl;
-        }
-    }
-};
 
 //- Whether the cloud keeps its cell occupancy. It builds it for the
 //  models that ask and then rebuilds it every step, which costs the
@@ -1063,6 +1027,8 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::scatterOutcomes()
 {
+    addProfiling(scatter, "cohesiveHardSphere::scatter");
+
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
     if (Pstream::master())
     {
@@ -1089,6 +1055,8 @@ void Foam::CohesiveHardSphere<CloudType>::scatterOutcomes()
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 {
+    addProfiling(apply, "cohesiveHardSphere::apply");
+
     CloudType& cloud = this->owner();
 
     forAll(o.moved, k)
@@ -1619,6 +1587,12 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
                 << "# time\tpatch\tx\ty\tz\td" << nl;
         }
     }
+
+    if (debug > 1)
+    {
+        Info<< "cohesiveHardSphere: debug 2: every gathered position is"
+            << " compared with particle::position()" << endl;
+    }
 }
 
 
@@ -1645,27 +1619,39 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::collide()
+typename Foam::CohesiveHardSphere<CloudType>::books
+Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
 {
-    CloudType& cloud = this->owner();
-    const scalar dt = cloud.solution().trackTime();
-
-    // With the debug switch on, where the step's time goes
-    phaseTimer timer(debug);
+    addProfiling(gather, "cohesiveHardSphere::gather");
 
     undoInjectionMove(dt);
     gather();
 
     // The books before the step, from the spheres just gathered (each
     // parcel is one particle of the parcel's mass)
-    const label nBefore = returnReduce(parcels_.size(), sumOp<label>());
-    const scalar massBefore = returnReduce
-    (
-        compensatedSum(input_.spheres, [](const sphere& s) { return s.m; }),
-        sumOp<scalar>()
-    );
-    scene_.begin(nBefore, dt);
-    timer.lap("gather");
+    const books before
+    {
+        returnReduce(parcels_.size(), sumOp<label>()),
+        returnReduce
+        (
+            compensatedSum
+            (
+                input_.spheres,
+                [](const sphere& s) { return s.m; }
+            ),
+            sumOp<scalar>()
+        )
+    };
+    scene_.begin(before.parcels, dt);
+
+    return before;
+}
+
+
+template<class CloudType>
+bool Foam::CohesiveHardSphere<CloudType>::referPhase(const scalar dt)
+{
+    addProfiling(refer, "cohesiveHardSphere::refer");
 
     // Reach within the step: contact plus both particles' paths, doubled
     // for paths changed by collisions; the same on every processor
@@ -1683,28 +1669,21 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     {
         // Particles pick up the fluid's speed: allow for it at once rather
         // than rebuild as they do
-        const scalar UFluid = gMax(mag(cloud.U())().primitiveField());
+        const scalar UFluid =
+            gMax(mag(this->owner().U())().primitiveField());
         buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    stepCollisions::counts counts;
     if (!il_.valid())
     {
         // No particle on any processor
+        return false;
     }
-    else if (Pstream::parRun())
+
+    if (Pstream::parRun())
     {
         referParticles();
         gatherSpheres();
-        timer.lap("refer");
-        if (Pstream::master())
-        {
-            counts = runStep(dt);
-        }
-        timer.lap("events");
-        scatterOutcomes();
-        timer.lap("scatter");
-        apply(outcomes_[Pstream::myProcNo()]);
     }
     else
     {
@@ -1713,12 +1692,35 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             referImages();
         }
         input_.offsets = labelList({0, input_.spheres.size()});
-        timer.lap("refer");
-        counts = runStep(dt);
-        timer.lap("events");
-        apply(outcomes_[0]);
     }
-    timer.lap("apply");
+    return true;
+}
+
+
+template<class CloudType>
+Foam::stepCollisions::counts
+Foam::CohesiveHardSphere<CloudType>::eventsPhase(const scalar dt)
+{
+    addProfiling(events, "cohesiveHardSphere::events");
+
+    // A decomposed run's events are the master's alone
+    if (Pstream::master())
+    {
+        return runStep(dt);
+    }
+    return stepCollisions::counts();
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::countersPhase
+(
+    stepCollisions::counts& counts,
+    const books& before,
+    const scalar dt
+)
+{
+    addProfiling(counters, "cohesiveHardSphere::counters");
 
     for
     (
@@ -1740,8 +1742,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     checkBooks
     (
-        nBefore,
-        massBefore,
+        before.parcels,
+        before.mass,
         counts.agglomerations,
         counts.depositions,
         counts.depositedMass
@@ -1749,8 +1751,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     writeCounts(counts);
     markParticleIds();
 
-    scene_.step(counts, nBefore, dt);
-    const Time& time = cloud.db().time();
+    scene_.step(counts, before.parcels, dt);
+    const Time& time = this->owner().db().time();
     const bool atEnd =
         time.value() > time.endTime().value() - 0.5*time.deltaTValue();
     if (this->writeTime() || atEnd)
@@ -1761,7 +1763,29 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             atEnd
         );
     }
-    timer.lap("counters");
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::collide()
+{
+    // The phases are OpenFOAM profiling's cohesiveHardSphere::<phase>
+    const scalar dt = this->owner().solution().trackTime();
+
+    const books before = gatherPhase(dt);
+
+    stepCollisions::counts counts;
+    if (referPhase(dt))
+    {
+        counts = eventsPhase(dt);
+        if (Pstream::parRun())
+        {
+            scatterOutcomes();
+        }
+        apply(outcomes_[Pstream::myProcNo()]);
+    }
+
+    countersPhase(counts, before, dt);
 }
 
 

@@ -65,6 +65,12 @@ Description
 
     Every parcel must be one particle (parcelBasisType fixed, nParticle 1).
 
+    A step runs as named phases: gather, refer, events, scatter (decomposed
+    runs), apply, counters; OpenFOAM's profiling times each as
+    cohesiveHardSphere::<phase> (\c profiling { active true; } in
+    system/controlDict, written to <time>/uniform/profiling). The debug
+    switch at 2 compares every gathered position with particle::position().
+
     Cumulative counts of collisions, bounces, agglomerations, repeats (the
     paper reading of Eq. 21) and wall collisions are written every step to
     postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat,
@@ -200,6 +206,13 @@ private:
             DynamicList<vector> toCentre;
 
             void clear();
+        };
+
+        //- The books of the step's start, over all processors
+        struct books
+        {
+            label parcels;
+            scalar mass;
         };
 
 
@@ -380,7 +393,7 @@ private:
         void markParticleIds();
 
         //- This processor's particles as spheres at the start of their
-        //  paths (phase: gather)
+        //  paths
         void gather();
 
         //- Undecomposed: the periodic images, from the lists alone
@@ -395,10 +408,10 @@ private:
         void gatherSpheres();
 
         //- Run the step on input_ and sort what it does by processor
-        //  (phase: events)
         stepCollisions::counts runStep(const scalar dt);
 
         //- Decomposed: each processor's outcome from the master
+        //  (phase: scatter)
         void scatterOutcomes();
 
         //- Apply this processor's outcome: parcels changed, moved,
@@ -429,6 +442,33 @@ private:
 
         //- Write the counters: file, log, output properties
         void writeCounts(const stepCollisions::counts& step);
+
+
+    // Phases of a step, in the order collide() runs them; each is the
+    // profiling trigger cohesiveHardSphere::<phase>
+
+        //- Gather: parcels injected in the step moved back, the spheres
+        //  gathered, the books before the step
+        books gatherPhase(const scalar dt);
+
+        //- Refer: the interaction lists (re)built for the step's reach,
+        //  the periodic images (decomposed: the referred particles and
+        //  every processor's spheres on the master); false when there is
+        //  no particle on any processor
+        bool referPhase(const scalar dt);
+
+        //- Events: the step's collisions in time order (the master's, in
+        //  a decomposed run)
+        stepCollisions::counts eventsPhase(const scalar dt);
+
+        //- Counters: the counts summed over processors, deposits added,
+        //  the books checked, the counters and the scene report written
+        void countersPhase
+        (
+            stepCollisions::counts& counts,
+            const books& before,
+            const scalar dt
+        );
 
 
 public:
