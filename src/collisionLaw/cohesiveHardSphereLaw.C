@@ -282,13 +282,6 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
     const vector n(normal(p1, p2));
 
     outcome result;
-    result.agglomerated = false;
-    result.sliding = false;
-    result.Jna = 0;
-    result.Jnc = 0;
-    result.Jt = 0;
-    result.tc = 0;
-    result.repeats = 0;
     result.p1 = p1;
     result.p2 = p2;
 
@@ -300,10 +293,7 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
         {
             result.sliding = ex.sliding;
         }
-        result.Jna += ex.Jna;
-        result.Jnc += ex.Jnc;
-        result.Jt += ex.Jt;
-        result.tc += ex.tc;
+        result.add(ex);
 
         if (agglomerates(ex) || exchangei == maxRepeats)
         {
@@ -340,13 +330,6 @@ Foam::cohesiveHardSphereLaw::collideImmovable
 )
 {
     immovableOutcome result;
-    result.captured = false;
-    result.sliding = false;
-    result.Jna = 0;
-    result.Jnc = 0;
-    result.Jt = 0;
-    result.tc = 0;
-    result.repeats = 0;
     result.p = p;
 
     for (label exchangei = 0; ; ++exchangei)
@@ -360,10 +343,7 @@ Foam::cohesiveHardSphereLaw::collideImmovable
         {
             result.sliding = ex.sliding;
         }
-        result.Jna += ex.Jna;
-        result.Jnc += ex.Jnc;
-        result.Jt += ex.Jt;
-        result.tc += ex.tc;
+        result.add(ex);
 
         const vector J((ex.Jna + ex.Jnc)*n + ex.Jt*ex.t);
         s.U += J/s.m;

@@ -109,21 +109,37 @@ public:
             }
         };
 
-        //- One impulse exchange between two spheres in contact
-        struct exchange
+        //- The impulses on particle 1 and the cohesion law's contact
+        //  duration: of one exchange, or summed over a collision's
+        struct impulses
         {
-            //- Repulsive normal impulse on particle 1, Jn,a <= 0 [N s]
-            scalar Jna;
+            //- Repulsive normal impulse, Jn,a <= 0 [N s]
+            scalar Jna = 0;
 
-            //- Cohesive normal impulse on particle 1, Jn,c >= 0 [N s]
-            scalar Jnc;
+            //- Cohesive normal impulse, Jn,c >= 0 [N s]
+            scalar Jnc = 0;
 
-            //- Tangential impulse on particle 1 along t, Jt <= 0 [N s]
-            scalar Jt;
+            //- Tangential impulse along t, Jt <= 0 [N s]
+            scalar Jt = 0;
 
             //- Contact duration of the cohesion law [s]
-            scalar tc;
+            scalar tc = 0;
 
+            //- Add those of another exchange
+            void add(const impulses& other)
+            {
+                Jna += other.Jna;
+                Jnc += other.Jnc;
+                Jt += other.Jt;
+                tc += other.tc;
+            }
+        };
+
+        //- One impulse exchange between two spheres in contact
+        struct exchange
+        :
+            impulses
+        {
             //- Unit slip direction (zero without slip)
             vector t;
 
@@ -137,23 +153,26 @@ public:
             bool tangentialCaptured;
         };
 
-        //- The result of one collision, repeats included
-        struct outcome
+        //- A collision's exchanges, repeats included: the impulses and
+        //  contact times summed
+        struct summedExchanges
+        :
+            impulses
         {
-            //- The pair formed an agglomerate
-            bool agglomerated;
-
             //- Regime of the first exchange
-            bool sliding;
-
-            //- Impulses and contact times summed over all exchanges
-            scalar Jna;
-            scalar Jnc;
-            scalar Jt;
-            scalar tc;
+            bool sliding = false;
 
             //- Immediate re-collisions (paper reading of Eq. 21)
-            label repeats;
+            label repeats = 0;
+        };
+
+        //- The result of one collision
+        struct outcome
+        :
+            summedExchanges
+        {
+            //- The pair formed an agglomerate
+            bool agglomerated = false;
 
             //- The pair after a bounce
             sphere p1;
@@ -164,23 +183,13 @@ public:
         };
 
         //- The result of a collision with an immovable body (a wall, a
-        //  deposit: infinite mass, at rest), repeats included
+        //  deposit: infinite mass, at rest)
         struct immovableOutcome
+        :
+            summedExchanges
         {
             //- The body captured the sphere (Eqs. 20, 21)
-            bool captured;
-
-            //- Regime of the first exchange
-            bool sliding;
-
-            //- Impulses and contact times summed over all exchanges
-            scalar Jna;
-            scalar Jnc;
-            scalar Jt;
-            scalar tc;
-
-            //- Immediate re-collisions (paper reading of Eq. 21)
-            label repeats;
+            bool captured = false;
 
             //- The sphere after the collision
             sphere p;

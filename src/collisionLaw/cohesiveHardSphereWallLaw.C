@@ -276,10 +276,7 @@ Foam::cohesiveHardSphereWallLaw::collide
             exchanges(result.p, virtualNormal(result.p, n, *deviates))
         );
         result.captured = next.captured;
-        result.Jna += next.Jna;
-        result.Jnc += next.Jnc;
-        result.Jt += next.Jt;
-        result.tc += next.tc;
+        result.add(next);
         result.repeats += next.repeats;
         result.p = next.p;
     }
