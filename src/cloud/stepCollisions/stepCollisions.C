@@ -367,6 +367,27 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
 }
 
 
+bool Foam::stepCollisions::capped(const label a)
+{
+    if (nCollided_[a] >= maxCollisionsPerSphere)
+    {
+        ++counts_.capped;
+        return true;
+    }
+    return false;
+}
+
+
+void Foam::stepCollisions::setOff(const label a, const scalar t)
+{
+    tLast_[a] = t;
+    ++version_[a];
+    ++nCollided_[a];
+
+    queueAll(a, t);
+}
+
+
 void Foam::stepCollisions::collidePair(const event& ev)
 {
     const label a = ev.a;
@@ -475,9 +496,8 @@ void Foam::stepCollisions::collideWall(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
-    if (nCollided_[a] >= maxCollisionsPerSphere)
+    if (capped(a))
     {
-        ++counts_.capped;
         return;
     }
 
@@ -523,11 +543,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
         lastWall_[a] = ev.wall;
         lastWallTime_[a] = t;
     }
-    tLast_[a] = t;
-    ++version_[a];
-    ++nCollided_[a];
-
-    queueAll(a, t);
+    setOff(a, t);
 }
 
 
@@ -536,9 +552,8 @@ void Foam::stepCollisions::collideFixed(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
-    if (nCollided_[a] >= maxCollisionsPerSphere)
+    if (capped(a))
     {
-        ++counts_.capped;
         return;
     }
 
@@ -564,11 +579,7 @@ void Foam::stepCollisions::collideFixed(const event& ev)
     s.x = p1.x;
     s.U = result.p.U;
     s.omega = result.p.omega;
-    tLast_[a] = t;
-    ++version_[a];
-    ++nCollided_[a];
-
-    queueAll(a, t);
+    setOff(a, t);
 }
 
 

@@ -374,6 +374,13 @@ private:
         //- Fix sphere a where it is at t, a deposit of the patch
         void deposit(const label a, const scalar t, const label patch);
 
+        //- Whether sphere a has had its collisions of the step (then
+        //  counted as capped)
+        bool capped(const label a);
+
+        //- Sphere a off on a new path from t, alone: its events requeued
+        void setOff(const label a, const scalar t);
+
         void collideFixed(const event& ev);
 
         void collidePair(const event& ev);
