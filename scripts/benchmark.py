@@ -567,7 +567,6 @@ def part_scaling(out, quick):
     for n in SCALING_SIZES[:1] if quick else SCALING_SIZES:
         skip = 5
         steps = skip + max(100, int((6e6 if not quick else 1e6) / n))
-        steps += steps % 2
         serial = None
         splits = [(1, None), (2, (2, 1, 1))]
         if n == SCALING_SIZES[0]:
@@ -580,7 +579,7 @@ def part_scaling(out, quick):
             with open(control) as fh:
                 text = fh.read()
             text = _sub(r"(?m)^writeInterval\s+.*;",
-                        "writeInterval   %r;" % (steps // 2 * case["deltaT"]), text,
+                        "writeInterval   %r;" % (steps * case["deltaT"] / 2), text,
                         "controlDict writeInterval")
             with open(control, "w") as fh:
                 fh.write(text + PROFILING)
@@ -648,17 +647,24 @@ def _restart_copy(source, directory, model_line):
 
 def _timed_restart(directory, start, steps, dt, profile=False):
     """Run the solver in ``directory`` from time ``start`` for ``steps``
-    steps; returns (s per step after the first 3, peak MB, phase_times when
-    ``profile``: written every 3 steps, so that the first 3 are left out);
-    the times it wrote are removed, so that the next run starts alike."""
+    steps; returns (s per step after the first 3, peak MB, log path, and
+    with ``profile`` the phase_times of its second half: written at its
+    middle and end, as few writes as that, whose scene reports the counters
+    phase times); the times it wrote are removed, so that the next run
+    starts alike."""
     control = os.path.join(directory, "system", "controlDict")
     with open(control) as fh:
         text = fh.read()
     text = re.sub(r"(?m)^startFrom\s+\S+;", "startFrom latestTime;", text)
     text = re.sub(r"(?m)^endTime\s+.*;", "endTime %r;" % (start + steps * dt), text)
-    text = re.sub(r"(?m)^writeControl\s+.*;", "writeControl    timeStep;", text)
-    text = re.sub(r"(?m)^writeInterval\s+.*;",
-                  "writeInterval   %d;" % (3 if profile else steps), text)
+    if profile:
+        # runTime counts from the start: writes after half the steps and at the end
+        text = re.sub(r"(?m)^writeControl\s+.*;", "writeControl    runTime;", text)
+        text = re.sub(r"(?m)^writeInterval\s+.*;", "writeInterval   %r;" % (steps * dt / 2),
+                      text)
+    else:
+        text = re.sub(r"(?m)^writeControl\s+.*;", "writeControl    timeStep;", text)
+        text = re.sub(r"(?m)^writeInterval\s+.*;", "writeInterval   %d;" % steps, text)
     text = text.replace(PROFILING, "")
     if profile:
         text += PROFILING
