@@ -22,6 +22,7 @@ import pytest
 
 from cohesivehs import calculator as cc
 from cohesivehs import foamfile, materials, readers
+from cohesivehs.benchmark import core as bm
 from cohesivehs.cases import gas as hdg
 from cohesivehs.theory import kinetic as kt
 
@@ -458,10 +459,15 @@ def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims):
                         coeffs=copy.deepcopy(materials.PAPER_COEFFS))
     control = os.path.join(gas["directory"], "system", "controlDict")
     with open(control, "a") as fh:
-        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n")
+        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n" + bm.PROFILING)
     hdg.run_case(gas["directory"])
     log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
     assert "tetPositions gives" not in log
-    # the check ran: the debug switch's phase lines, one a step
-    assert log.count("cohesiveHardSphere: ms gather") == 10
+    # the check ran, in every step: the switch's line, and OpenFOAM's
+    # profiling of the phases (the serial run has no scatter)
+    assert "cohesiveHardSphere: debug 2: every gathered position" in log
+    last = readers.cloud_times(gas["directory"])[-1]
+    profile = readers.read_profile(os.path.join(gas["directory"], last, "uniform", "profiling"))
+    assert {ph: calls for ph, (calls, _) in profile.items()} == {
+        ph: 10 for ph in ("gather", "refer", "events", "apply", "counters")}
     assert readers.read_collisions(gas["directory"])["collisions"][-1] > 50

@@ -585,6 +585,22 @@ def read_deposits(case, cloud="kinematicCloud"):
     }
 
 
+_TRIGGER = re.compile(r'description\s+"cohesiveHardSphere::(\w+)";\s*calls\s+(\d+);'
+                      r'\s*totalTime\s+(\S+);')
+
+
+def read_profile(path):
+    """{phase: (calls, seconds)} of the cohesiveHardSphere::<phase> triggers
+    in one file of OpenFOAM's profiling (<time>/uniform/profiling), summed
+    where a phase has several parents."""
+    sums = {}
+    with open(path) as fh:
+        for ph, calls, total in _TRIGGER.findall(fh.read()):
+            c, t = sums.get(ph, (0, 0.0))
+            sums[ph] = (c + int(calls), t + float(total))
+    return sums
+
+
 def read_contacts(case, cloud="kinematicCloud"):
     """contactCounter's counts, a dict of arrays (Time, onsets, ends, open)."""
     base = os.path.join(case, "postProcessing", cloud, "contactCounter")

@@ -1,6 +1,6 @@
 """The benchmark's shared pieces: the soft sphere's calibration, running a
 case and reading its log and counters, the table's rows and CSV files, the
-phases the model's debug switch prints."""
+model's phases from OpenFOAM's profiling."""
 import csv
 import json
 import math
@@ -147,19 +147,29 @@ def last_time(directory):
 
 
 SCALING_PHASES = ("gather", "refer", "events", "scatter", "apply", "counters")
-_PHASES = re.compile(r"^\s*cohesiveHardSphere: ms((?: [a-z]+ \S+)+)\s*$")
+PROFILING = "\nprofiling { active true; }\n"
 
 
-def phase_times(log, skip):
-    """Mean milliseconds per step of each phase the debug switch prints
-    (the master's, in a decomposed run), the first ``skip`` steps left out."""
-    steps = []
-    with open(log) as fh:
-        for line in fh:
-            m = _PHASES.match(line)
-            if m:
-                words = m.group(1).split()
-                steps.append(dict(zip(words[::2], map(float, words[1::2]))))
-    steps = steps[skip:]
-    return {ph: sum(st.get(ph, 0.0) for st in steps) / max(1, len(steps))
+def phase_times(directory):
+    """Mean milliseconds per step of each phase in OpenFOAM's profiling
+    (<time>/uniform/profiling; the master's, processor0's, in a decomposed
+    run): between the first and the last profile the run wrote, so that the
+    steps up to the first are left out (all steps when it wrote one)."""
+    root = os.path.join(directory, "processor0")
+    if not os.path.isdir(root):
+        root = directory
+    profiles = []
+    for name in os.listdir(root):
+        path = os.path.join(root, name, "uniform", "profiling")
+        try:
+            profiles.append((readers.time_value(name), path))
+        except ValueError:
+            continue
+    profiles = [path for _, path in sorted(profiles) if os.path.exists(path)]
+    if not profiles:
+        raise RuntimeError("no uniform/profiling written in %s" % root)
+    first = readers.read_profile(profiles[0]) if len(profiles) > 1 else {}
+    last = readers.read_profile(profiles[-1])
+    steps = last.get("gather", (0, 0.0))[0] - first.get("gather", (0, 0.0))[0]
+    return {ph: 1e3 * (last.get(ph, (0, 0.0))[1] - first.get(ph, (0, 0.0))[1]) / max(1, steps)
             for ph in SCALING_PHASES}

@@ -8,7 +8,8 @@ import time
 from ..cases.channel import channel_case
 from ..foamfile import replace_one
 from ..run import check_exit, run_application
-from .core import SCALING_PHASES, SOLVER, TIME_LINE, counts, phase_times, write_csv
+from .core import (PROFILING, SCALING_PHASES, SOLVER, TIME_LINE, counts, phase_times,
+                   write_csv)
 
 
 SCALING_SIZES = (20000, 200000)
@@ -37,8 +38,9 @@ def part_scaling(out, quick):
     """Wall time per step of the channel with cohesiveHardSphere on 1 and 2
     processors (decomposePar in two slabs along the channel, mpirun), at
     20000 and 200000 particles; speed-up against the serial run, whose
-    counters the decomposed one must repeat, and each phase's time from the
-    debug switch (the exchanges are 'refer' and 'scatter'). At 20000 also
+    counters the decomposed one must repeat, and each phase's time from
+    OpenFOAM's profiling over the run's second half, written at its middle
+    and end (the exchanges are 'refer' and 'scatter'). At 20000 also
     on 4 processors (2 2 1), oversubscribed on this 2-core machine: a
     correctness row, its time is not a measurement. The particles start at
     rest: v1912's injection moves a parcel injected with a velocity within
@@ -54,10 +56,16 @@ def part_scaling(out, quick):
             splits.append((4, (2, 2, 1)))
         for ranks, split in splits:
             directory = os.path.join(out, "cases", "scaling", "channel_%d_np%d" % (n, ranks))
-            channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
-                         velocity="zero")
-            with open(os.path.join(directory, "system", "controlDict"), "a") as fh:
-                fh.write("\nDebugSwitches { cohesiveHardSphere 1; }\n")
+            case = channel_case(directory, n, "cohesiveHardSphere", steps=steps, ranks=ranks,
+                                velocity="zero")
+            control = os.path.join(directory, "system", "controlDict")
+            with open(control) as fh:
+                text = fh.read()
+            text = replace_one(r"(?m)^writeInterval\s+.*;",
+                               "writeInterval   %r;" % (steps * case["deltaT"] / 2), text,
+                               "controlDict writeInterval")
+            with open(control, "w") as fh:
+                fh.write(text + PROFILING)
             if split:
                 dictionary = os.path.join(directory, "system", "decomposeParDict")
                 with open(dictionary) as fh:
@@ -83,7 +91,7 @@ def part_scaling(out, quick):
                    "collisions": coll, "agglomerations": agg,
                    "sameAsSerial": "" if serial is None else
                    str(coll == serial["collisions"] and agg == serial["agglomerations"])}
-            row.update(("ms_" + ph, t) for ph, t in phase_times(log, skip).items())
+            row.update(("ms_" + ph, t) for ph, t in phase_times(directory).items())
             serial = serial or row
             rows.append(row)
             print("scaling: N %6d  ranks %d  %.4f s per step  speed-up %.2f  collisions %d"

@@ -10,7 +10,8 @@ from ..cases.gas import gas_case
 from ..foamfile import exact, replace_entries, replace_one, set_entries
 from ..materials import D
 from ..run import run_application
-from .core import SCALING_PHASES, SOLVER, parse_log, phase_times, run_case, step_cost, write_csv
+from .core import (PROFILING, SCALING_PHASES, SOLVER, parse_log, phase_times, run_case,
+                   step_cost, write_csv)
 
 
 SPEED_HEIGHT = 0.01     # the channel of issue 15: 1 cm, about 9 d a step
@@ -35,31 +36,38 @@ def _restart_copy(source, directory, model_line):
     return directory
 
 
-def _timed_restart(directory, start, steps, dt, debug=False):
+def _timed_restart(directory, start, steps, dt, profile=False):
     """Run the solver in ``directory`` from time ``start`` for ``steps``
-    steps; returns (s per step after the first 3, peak MB, log path); the
-    times it wrote are removed, so that the next run starts alike."""
+    steps; returns (s per step after the first 3, peak MB, log path, and
+    with ``profile`` the phase_times of its second half: written at its
+    middle and end, as few writes as that, whose scene reports the counters
+    phase times); the times it wrote are removed, so that the next run
+    starts alike."""
     control = os.path.join(directory, "system", "controlDict")
     with open(control) as fh:
         text = fh.read()
-    text = replace_entries(text, {"startFrom": "latestTime", "endTime": exact(start + steps * dt),
-                                  "writeControl": "timeStep", "writeInterval": "%d" % steps},
-                           where=control)
-    text = re.sub(r"\nDebugSwitches \{[^}]*\}\n", "\n", text)
-    if debug:
-        text += "\nDebugSwitches { cohesiveHardSphere 1; }\n"
+    entries = {"startFrom": "latestTime", "endTime": exact(start + steps * dt)}
+    if profile:
+        # runTime counts from the start: writes after half the steps and at the end
+        entries.update(writeControl="runTime", writeInterval=exact(steps * dt / 2))
+    else:
+        entries.update(writeControl="timeStep", writeInterval="%d" % steps)
+    text = replace_entries(text, entries, where=control).replace(PROFILING, "")
+    if profile:
+        text += PROFILING
     with open(control, "w") as fh:
         fh.write(text)
     peak = run_application(directory, [SOLVER])
     log = os.path.join(directory, "log." + SOLVER)
     cost = step_cost(parse_log(log), 3)
+    phases = phase_times(directory) if profile else None
     for name in os.listdir(directory):
         try:
             if float(name) > start * (1 + 1e-9):
                 shutil.rmtree(os.path.join(directory, name))
         except ValueError:
             pass
-    return cost, peak, log
+    return cost, peak, log, phases
 
 
 def part_speed(out, quick, only=None):
@@ -67,7 +75,7 @@ def part_speed(out, quick, only=None):
     from the same start, in runs interleaved none/hard/hard/none/..., the
     fastest of each reported (this machine scatters by 20-30% from run to
     run) with the spread (slowest/fastest), peak memory, and the phases of
-    one more run with the debug switch. The channel of 1 cm (Re 1000,
+    one more run with OpenFOAM's profiling. The channel of 1 cm (Re 1000,
     frozen Poiseuille flow, particles with the fluid's velocity) at 2000,
     20000 and 200000 particles, at the tutorial's step (about 9 diameters at
     the centreline) and at ten times it; the gas at 20000. The start is
@@ -112,11 +120,10 @@ def part_speed(out, quick, only=None):
         peaks = {"none": [], "hard": []}
         for r in range(runs):
             for model in (("none", "hard") if r % 2 == 0 else ("hard", "none")):
-                cost, peak, _ = _timed_restart(cases[model], t0, steps, dt)
+                cost, peak, _, _ = _timed_restart(cases[model], t0, steps, dt)
                 times[model].append(cost)
                 peaks[model].append(peak)
-        _, _, log = _timed_restart(cases["hard"], t0, steps, dt, debug=True)
-        phases = phase_times(log, 3)
+        _, _, log, phases = _timed_restart(cases["hard"], t0, steps, dt, profile=True)
         coll, agg = 0, 0
         with open(log) as fh:
             for line in fh:

@@ -7,14 +7,14 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "CohesiveHardSphere.H"
+#include "meshWallFaces.H"
 #include "wallPolyPatch.H"
 #include "PstreamBuffers.H"
 #include "HashTable.H"
 #include "HashSet.H"
 #include "OStringStream.H"
 #include "mathematicalConstants.H"
-
-#include <chrono>
+#include "profiling.H"
 
 // * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * //
 
@@ -84,41 +84,6 @@ void Foam::CohesiveHardSphere<CloudType>::stepOutcome::clear()
 
 namespace Foam
 {
-
-//- Wall-clock time of the phases of one step, printed when active
-class phaseTimer
-{
-    const bool active_;
-    std::chrono::steady_clock::time_point last_;
-    OStringStream laps_;
-
-public:
-
-    explicit phaseTimer(const bool active)
-    :
-        active_(active),
-        last_(std::chrono::steady_clock::now())
-    {}
-
-    void lap(const char* phase)
-    {
-        if (active_)
-        {
-            const auto now = std::chrono::steady_clock::now();
-            laps_<< ' ' << phase << ' '
-                << 1e3*std::chrono::duration<double>(now - last_).count();
-            last_ = now;
-        }
-    }
-
-    ~phaseTimer()
-    {
-        if (active_)
-        {
-            Info<< "    cohesiveHardSphere: ms" << laps_.str().c_str() << endl;
-        }
-    }
-};
 
 //- Whether the cloud keeps its cell occupancy. It builds it for the
 //  models that ask and then rebuilds it every step, which costs the
@@ -457,27 +422,21 @@ void Foam::CohesiveHardSphere<CloudType>::collectMeshWalls()
     const polyMesh& mesh = this->owner().mesh();
 
     DynamicList<stepCollisions::wallFace> walls;
-    for (const polyPatch& patch : mesh.boundaryMesh())
+    for (const label facei : meshWallFaces(mesh))
     {
-        if (isA<wallPolyPatch>(patch))
-        {
-            forAll(patch, i)
+        const label patchi = mesh.boundaryMesh().whichPatch(facei);
+        wallOfFace_.insert(facei, walls.size());
+        walls.append
+        (
+            stepCollisions::wallFace
             {
-                const label facei = patch.start() + i;
-                wallOfFace_.insert(facei, walls.size());
-                walls.append
-                (
-                    stepCollisions::wallFace
-                    {
-                        mesh.faceCentres()[facei],
-                        mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
-                        mesh.faces()[facei].points(mesh.points()),
-                        patchLaw_[patch.index()],
-                        patch.index()
-                    }
-                );
+                mesh.faceCentres()[facei],
+                mesh.faceAreas()[facei]/mag(mesh.faceAreas()[facei]),
+                mesh.faces()[facei].points(mesh.points()),
+                patchLaw_[patchi],
+                patchi
             }
-        }
+        );
     }
     meshWalls_.transfer(walls);
 }
@@ -1076,6 +1035,8 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::scatterOutcomes()
 {
+    addProfiling(scatter, "cohesiveHardSphere::scatter");
+
     PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
     if (Pstream::master())
     {
@@ -1102,6 +1063,8 @@ void Foam::CohesiveHardSphere<CloudType>::scatterOutcomes()
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::apply(const stepOutcome& o)
 {
+    addProfiling(apply, "cohesiveHardSphere::apply");
+
     CloudType& cloud = this->owner();
 
     forAll(o.moved, k)
@@ -1664,6 +1627,12 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
                 << "# time\tpatch\tx\ty\tz\td" << nl;
         }
     }
+
+    if (debug > 1)
+    {
+        Info<< "cohesiveHardSphere: debug 2: every gathered position is"
+            << " compared with particle::position()" << endl;
+    }
 }
 
 
@@ -1690,27 +1659,45 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::CohesiveHardSphere<CloudType>::collide()
+typename Foam::CohesiveHardSphere<CloudType>::books
+Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
 {
-    CloudType& cloud = this->owner();
-    const scalar dt = cloud.solution().trackTime();
-
-    // With the debug switch on, where the step's time goes
-    phaseTimer timer(debug);
+    addProfiling(gather, "cohesiveHardSphere::gather");
 
     undoInjectionMove(dt);
 
     // The books before the step, from the spheres gathered (each parcel is
     // one particle of the parcel's mass)
-    const label nBefore = returnReduce(cloud.size(), sumOp<label>());
-    gather(Pstream::master() ? nBefore : cloud.size());
-    const scalar massBefore = returnReduce
-    (
-        compensatedSum(input_.spheres, [](const sphere& s) { return s.m; }),
-        sumOp<scalar>()
-    );
-    scene_.begin(nBefore, dt);
-    timer.lap("gather");
+    CloudType& cloud = this->owner();
+    const label nParcels = returnReduce(cloud.size(), sumOp<label>());
+    gather(Pstream::master() ? nParcels : cloud.size());
+    const books before
+    {
+        nParcels,
+        returnReduce
+        (
+            compensatedSum
+            (
+                input_.spheres,
+                [](const sphere& s) { return s.m; }
+            ),
+            sumOp<scalar>()
+        )
+    };
+    scene_.begin(before.parcels, dt);
+
+    return before;
+}
+
+
+template<class CloudType>
+bool Foam::CohesiveHardSphere<CloudType>::referPhase
+(
+    const scalar dt,
+    const label nParcels
+)
+{
+    addProfiling(refer, "cohesiveHardSphere::refer");
 
     // Reach within the step: contact plus both particles' paths, doubled
     // for paths changed by collisions; the same on every processor
@@ -1728,28 +1715,21 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     {
         // Particles pick up the fluid's speed: allow for it at once rather
         // than rebuild as they do
-        const scalar UFluid = gMax(mag(cloud.U())().primitiveField());
+        const scalar UFluid =
+            gMax(mag(this->owner().U())().primitiveField());
         buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
     }
 
-    stepCollisions::counts counts;
     if (!il_.valid())
     {
         // No particle on any processor
+        return false;
     }
-    else if (Pstream::parRun())
+
+    if (Pstream::parRun())
     {
         referParticles();
-        gatherSpheres(nBefore);
-        timer.lap("refer");
-        if (Pstream::master())
-        {
-            counts = runStep(dt);
-        }
-        timer.lap("events");
-        scatterOutcomes();
-        timer.lap("scatter");
-        apply(outcomes_[Pstream::myProcNo()]);
+        gatherSpheres(nParcels);
     }
     else
     {
@@ -1758,12 +1738,35 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             referImages();
         }
         input_.offsets = labelList({0, input_.spheres.size()});
-        timer.lap("refer");
-        counts = runStep(dt);
-        timer.lap("events");
-        apply(outcomes_[0]);
     }
-    timer.lap("apply");
+    return true;
+}
+
+
+template<class CloudType>
+Foam::stepCollisions::counts
+Foam::CohesiveHardSphere<CloudType>::eventsPhase(const scalar dt)
+{
+    addProfiling(events, "cohesiveHardSphere::events");
+
+    // A decomposed run's events are the master's alone
+    if (Pstream::master())
+    {
+        return runStep(dt);
+    }
+    return stepCollisions::counts();
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::countersPhase
+(
+    stepCollisions::counts& counts,
+    const books& before,
+    const scalar dt
+)
+{
+    addProfiling(counters, "cohesiveHardSphere::counters");
 
     for
     (
@@ -1787,8 +1790,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
 
     checkBooks
     (
-        nBefore,
-        massBefore,
+        before.parcels,
+        before.mass,
         counts.agglomerations,
         counts.depositions,
         counts.depositedMass
@@ -1796,8 +1799,8 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
     writeCounts(counts);
     markParticleIds();
 
-    scene_.step(counts, nBefore, dt);
-    const Time& time = cloud.db().time();
+    scene_.step(counts, before.parcels, dt);
+    const Time& time = this->owner().db().time();
     const bool atEnd =
         time.value() > time.endTime().value() - 0.5*time.deltaTValue();
     if (this->writeTime() || atEnd)
@@ -1808,7 +1811,29 @@ void Foam::CohesiveHardSphere<CloudType>::collide()
             atEnd
         );
     }
-    timer.lap("counters");
+}
+
+
+template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::collide()
+{
+    // The phases are OpenFOAM profiling's cohesiveHardSphere::<phase>
+    const scalar dt = this->owner().solution().trackTime();
+
+    const books before = gatherPhase(dt);
+
+    stepCollisions::counts counts;
+    if (referPhase(dt, before.parcels))
+    {
+        counts = eventsPhase(dt);
+        if (Pstream::parRun())
+        {
+            scatterOutcomes();
+        }
+        apply(outcomes_[Pstream::myProcNo()]);
+    }
+
+    countersPhase(counts, before, dt);
 }
 
 

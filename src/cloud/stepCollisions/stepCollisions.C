@@ -389,6 +389,27 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
 }
 
 
+bool Foam::stepCollisions::capped(const label a)
+{
+    if (nCollided_[a] >= maxCollisionsPerSphere)
+    {
+        ++counts_.capped;
+        return true;
+    }
+    return false;
+}
+
+
+void Foam::stepCollisions::setOff(const label a, const scalar t)
+{
+    tLast_[a] = t;
+    ++version_[a];
+    ++nCollided_[a];
+
+    queueAll(a, t);
+}
+
+
 void Foam::stepCollisions::collidePair(const event& ev)
 {
     const label a = ev.a;
@@ -494,9 +515,8 @@ void Foam::stepCollisions::collideWall(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
-    if (nCollided_[a] >= maxCollisionsPerSphere)
+    if (capped(a))
     {
-        ++counts_.capped;
         return;
     }
 
@@ -543,11 +563,7 @@ void Foam::stepCollisions::collideWall(const event& ev)
         lastWall_[a] = ev.wall;
         lastWallTime_[a] = t;
     }
-    tLast_[a] = t;
-    ++version_[a];
-    ++nCollided_[a];
-
-    queueAll(a, t);
+    setOff(a, t);
 }
 
 
@@ -556,9 +572,8 @@ void Foam::stepCollisions::collideFixed(const event& ev)
     const label a = ev.a;
     const scalar t = ev.time;
 
-    if (nCollided_[a] >= maxCollisionsPerSphere)
+    if (capped(a))
     {
-        ++counts_.capped;
         return;
     }
 
@@ -584,11 +599,7 @@ void Foam::stepCollisions::collideFixed(const event& ev)
     s.x = p1.x;
     s.U = result.p.U;
     s.omega = result.p.omega;
-    tLast_[a] = t;
-    ++version_[a];
-    ++nCollided_[a];
-
-    queueAll(a, t);
+    setOff(a, t);
 }
 
 
