@@ -20,6 +20,9 @@ Parts (--part, default all):
   (hamakerContact, hertzDMT) and the softened soft spheres, against
   pairCollision with pairModel hertzDMT at the particles' 70 GPa, resolved,
   over several initial gases: accuracy.csv, accuracy_runs.csv, accuracy.png;
+- accuracy-channel (not in all): the same in the tutorial's channel, short
+  and at the gas's area fraction: accuracy_channel.csv,
+  accuracy_channel_runs.csv, accuracy.png's second row;
 - stability: where each method breaks (stability_*.csv and .png).
 
     source scripts/env.sh
@@ -191,7 +194,7 @@ def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=Non
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None, ranks=1, velocity="fluid", height=None):
+                 coeffs=None, ranks=1, velocity="fluid", height=None, nx=None, options=()):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
@@ -199,9 +202,10 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
     (write_poiseuille), particles started with the fluid's velocity (so the
     soft sphere's sub-cycle count, set by the fastest particle, is steady
     from the first step). ``height``: the channel's H [m] (caseSetup's
-    default if None). Runs blockMesh."""
-    nx = max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
-    common = ["-particles", str(n), "-velocity", velocity]
+    default if None); ``nx``: the cells along x, for another density;
+    ``options``: more of caseSetup's options. Runs blockMesh."""
+    nx = nx or max(4, int(round(caseSetup.N_CELLS_X * n / 20000)))
+    common = ["-particles", str(n), "-velocity", velocity] + list(options)
     if height:
         common += ["-H", repr(height)]
     v0 = caseSetup.derive(caseSetup.parser().parse_args(common))
@@ -898,6 +902,41 @@ def accuracy_candidates(quick):
     return out
 
 
+def accuracy_runs(folder, make, seeds, resolution, quick, cal):
+    """Every run of a scene's accuracy part, one after the other, as rows:
+    the reference (pairHertzDMT at E_HARD, collisionResolutionSteps
+    ``resolution``) at half and twice the resolution on the first seed,
+    then on every seed, then each candidate on every seed. ``make(directory,
+    model, seed, kwargs)`` builds a case (gas_case or channel_accuracy_case)."""
+    rows = []
+
+    def run(name, label, model, seed, kwargs):
+        d = os.path.join(folder, "%s_seed%d" % (name, seed))
+        case = make(d, model, seed, kwargs)
+        run_case(case)
+        energy = None if model == "cohesiveHardSphere" else \
+            bound_energy(model, kwargs.get("young"), cal)
+        row = dict(name=name, label=label, model=model, seed=seed, N=case["n"],
+                   T=case["steps"] * case["deltaT"], resolution=kwargs.get("resolution", ""),
+                   **accuracy_outcome(case, model, case["L"], energy))
+        rows.append(row)
+        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
+                                   "fraction", "cost", "subCycles")}, flush=True)
+        _clean_fields(d)
+
+    ref_kw = {"young": E_HARD, "resolution": resolution}
+    for res in (resolution / 2, 2 * resolution):
+        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
+            seeds[0], dict(ref_kw, resolution=res))
+    for seed in seeds:
+        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
+            seed, ref_kw)
+    for name, label, model, kw in accuracy_candidates(quick):
+        for seed in seeds:
+            run(name, label, model, seed, kw)
+    return rows
+
+
 def part_accuracy(out, quick, cal):
     """Error against cost on the cohesive gas (area fraction 0.2, u_scale
     5 cm/s, step 4e-6 s), ACC_N particles (quick: 300) over ACC_T
@@ -916,39 +955,23 @@ def part_accuracy(out, quick, cal):
     dt = 0.02 * D / 0.05
     steps = int(round((0.4 if quick else 1) * ACC_T / dt))
     seeds = ACC_SEEDS[:2] if quick else ACC_SEEDS
-    rows = []
 
-    def run(name, label, model, seed, kwargs):
-        d = os.path.join(out, "cases", "accuracy", "%s_seed%d" % (name, seed))
-        case = gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n,
-                        **kwargs)
-        run_case(case)
-        energy = None if model == "cohesiveHardSphere" else \
-            bound_energy(model, kwargs.get("young"), cal)
-        row = dict(name=name, label=label, model=model, seed=seed, N=n,
-                   T=steps * dt, resolution=kwargs.get("resolution", ""),
-                   **accuracy_outcome(case, model, case["L"], energy))
-        rows.append(row)
-        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
-                                   "fraction", "cost", "subCycles")}, flush=True)
-        _clean_fields(d)
-        return row
+    def make(d, model, seed, kwargs):
+        return gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n, **kwargs)
+    rows = accuracy_runs(os.path.join(out, "cases", "accuracy"), make, seeds, ACC_RESOLUTION,
+                         quick, cal)
+    summary = write_accuracy(out, "accuracy", rows)
+    plot_accuracy_scenes(out, gas=summary)
+    return summary
 
-    ref_kw = {"young": E_HARD, "resolution": ACC_RESOLUTION}
-    for res in (ACC_RESOLUTION / 2, 2 * ACC_RESOLUTION):
-        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
-            seeds[0], dict(ref_kw, resolution=res))
-    for seed in seeds:
-        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
-            seed, ref_kw)
-    for name, label, model, kw in accuracy_candidates(quick):
-        for seed in seeds:
-            run(name, label, model, seed, kw)
-    write_csv(os.path.join(out, "accuracy_runs.csv"), rows, list(rows[-1]))
+
+def write_accuracy(out, stem, rows):
+    """<stem>_runs.csv (the rows) and <stem>.csv (their summary), printed;
+    returns the summary."""
+    write_csv(os.path.join(out, stem + "_runs.csv"), rows, list(rows[-1]))
     summary = accuracy_summary(rows)
-    write_csv(os.path.join(out, "accuracy.csv"), summary, list(summary[0]))
+    write_csv(os.path.join(out, stem + ".csv"), summary, list(summary[0]))
     print(format_accuracy(summary))
-    _plot_accuracy(os.path.join(out, "accuracy.png"), summary, n, steps * dt)
     return summary
 
 
@@ -1019,46 +1042,153 @@ def format_accuracy(summary):
     return "\n".join(lines)
 
 
-def _plot_accuracy(path, summary, n, T):
+def _plot_accuracy(path, scenes):
+    """Error against cost, a row of three panels per scene: scenes is a list
+    of (summary, title, the reference's resolution)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3, figsize=(15, 5.4))
-    ref = next(s for s in summary if s["name"] == "reference")
+    fig, rows = plt.subplots(len(scenes), 3, figsize=(15, 0.6 + 4.8 * len(scenes)),
+                             squeeze=False)
     markers = dict(hardHamaker="o", hardHertzDMT="D", pairSSD="s")
-    for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
-                         (axes[1], "fraction", "error in agglomerated fraction"),
-                         (axes[2], "size", "error in agglomerate sizes (total variation)")):
-        floor = 1e-4
-        for s in summary:
-            if s["name"].startswith("reference"):
-                continue
-            err = max(s[q + "Error"], floor)
-            ax.errorbar([s["cost"]], [err], yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
-                                                  [s[q + "ErrorSE"]]],
-                        fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
-        se = {"collision": ref["collisionsSE"] / ref["collisions"],
-              "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
-        ax.axhline(se, color="k", ls="--", lw=0.8,
-                   label="reference's standard error (%d seeds)" % ref["seeds"])
-        ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
-                   label="reference's cost (70 GPa, resolution %d)" % ACC_RESOLUTION)
-        for s in summary:
-            if s["name"].startswith("reference_res"):
-                ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
-                        label="reference, one seed, %s" % s["label"].split(" at ")[1])
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("cost: CPU s per simulated s")
-        ax.set_ylabel(title + " (floor %g)" % floor)
-        ax.grid(True, which="both", alpha=0.3)
-    handles, labels = axes[0].get_legend_handles_labels()
+    for axes, (summary, scene, resolution) in zip(rows, scenes):
+        ref = next(s for s in summary if s["name"] == "reference")
+        for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
+                             (axes[1], "fraction", "error in agglomerated fraction"),
+                             (axes[2], "size", "error in agglomerate sizes (total variation)")):
+            floor = 1e-4
+            for s in summary:
+                if s["name"].startswith("reference"):
+                    continue
+                err = max(s[q + "Error"], floor)
+                ax.errorbar([s["cost"]], [err],
+                            yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
+                                  [s[q + "ErrorSE"]]],
+                            fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
+            se = {"collision": ref["collisionsSE"] / ref["collisions"],
+                  "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
+            ax.axhline(se, color="k", ls="--", lw=0.8,
+                       label="reference's standard error (%d seeds)" % ref["seeds"])
+            ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
+                       label="reference's cost (70 GPa, resolution %g)" % resolution)
+            for s in summary:
+                if s["name"].startswith("reference_res"):
+                    ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
+                            label="reference, one seed, %s" % s["label"].split(" at ")[1])
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("cost: CPU s per simulated s")
+            ax.set_ylabel(title + " (floor %g)" % floor)
+            ax.grid(True, which="both", alpha=0.3)
+        axes[1].set_title(scene, fontsize=9)
+    handles, labels = rows[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5)
-    fig.suptitle("cohesive gas, %d particles, %.2g ms, against pairCollision hertzDMT at "
-                 "70 GPa" % (n, 1e3 * T), fontsize=10)
-    fig.tight_layout(rect=(0, 0.13, 1, 1))
+    fig.suptitle("error against cost, against pairCollision hertzDMT at 70 GPa", fontsize=10)
+    fig.tight_layout(rect=(0, 0.6 / (0.6 + 4.8 * len(scenes)) + 0.04, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def read_accuracy(path):
+    """accuracy.csv or accuracy_channel.csv back as a summary (numbers as
+    floats), or None when there is none."""
+    if not os.path.isfile(path):
+        return None
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    for r in rows:
+        for k, v in r.items():
+            if k not in ("name", "label"):
+                r[k] = float(v) if v != "" else float("nan")
+    return rows
+
+
+def plot_accuracy_scenes(out, gas=None, channel=None):
+    """accuracy.png with each scene whose summary is given or in out."""
+    scenes = []
+    gas = gas or read_accuracy(os.path.join(out, "accuracy.csv"))
+    channel = channel or read_accuracy(os.path.join(out, "accuracy_channel.csv"))
+    for summary, scene, resolution in (
+            (gas, "the cohesive gas: %d particles, area fraction 0.2, %g ms"
+             % (ACC_N, 1e3 * ACC_T), ACC_RESOLUTION),
+            (channel, "the channel: H = 3 mm, Re 1000, %d cells long, area fraction %g, %g ms"
+             % (ACC_CH_NX, ACC_CH_PHI, 1e3 * ACC_CH_T), ACC_CH_RESOLUTION)):
+        if summary:
+            runs = next(s for s in summary if s["name"] == "reference")
+            scenes.append((summary, "%s (reference over %d seeds)" % (scene, runs["seeds"]),
+                           resolution))
+    _plot_accuracy(os.path.join(out, "accuracy.png"), scenes)
+
+
+# ---- accuracy in the channel -------------------------------------------------
+
+# The tutorial's channel (H = 3 mm, Re 1000, frozen Poiseuille flow, the
+# particles started with the fluid's velocity) at the gas's area fraction
+# and ACC_CH_NX cells long: collisions per CPU second go as the number
+# density (the soft sphere's sub-cycles cost per particle, its collisions go
+# as the density times the particles), so the tutorial's 0.044 would cost
+# 4.5 times more per collision; a short, periodic length is exact for the
+# flow, which does not depend on x
+ACC_CH_NX = 4
+ACC_CH_PHI = 0.2
+ACC_CH_T = 0.1e-3
+ACC_CH_SEEDS = (1, 2, 3, 4)
+ACC_CH_RESOLUTION = 2.5
+
+
+def channel_accuracy_case(directory, model, cal=None, nx=ACC_CH_NX, phi=ACC_CH_PHI,
+                          steps=10, seed=1, resolution=ACC_CH_RESOLUTION, coeffs=None,
+                          young=E_HARD):
+    """channel_case nx cells long with the particles for area fraction phi,
+    seed ``seed``, for the accuracy part's models: cohesiveHardSphere
+    (``coeffs``: the paper's but for the cohesion law), pairCollision (the
+    calibrated pairSpringSliderDashpot) or pairHertzDMT (at Young's modulus
+    ``young``, the adhesion rescaled; its wall model as the gas's, too soft
+    to matter, so that every candidate's walls are the tutorial's rebound of
+    the centre). The case's "box" is (L, 1e3): periodic along x only."""
+    options = ["-seed", str(seed)]
+    if coeffs is not None:
+        if hard_coeffs(cohesion=coeffs["cohesion"]) != coeffs:
+            raise ValueError("the channel takes only the cohesion law of the coefficients")
+        options += ["-cohesion", coeffs["cohesion"]]
+    dx = caseSetup.parser().parse_args([]).H / caseSetup.N_CELLS_Y
+    n = int(round(phi * nx * dx * caseSetup.N_CELLS_Y * dx / (math.pi * D ** 2 / 4)))
+    case = channel_case(directory, n, "cohesiveHardSphere" if model == "pairHertzDMT" else model,
+                        cal, resolution=resolution, steps=steps, nx=nx, options=options)
+    if model == "pairHertzDMT":
+        props = os.path.join(directory, "constant", "kinematicCloudProperties")
+        with open(props) as fh:
+            text = fh.read()
+        text = with_contact_counter(with_young(text, young))
+        text = _sub(r"(?m)^\s*collisionModel\s+cohesiveHardSphere;\n",
+                    "    " + hertz_dmt_block(young, resolution), text, "collisionModel line")
+        with open(props, "w") as fh:
+            fh.write(text)
+    case["L"] = (nx * dx, 1e3)
+    return case
+
+
+def part_accuracy_channel(out, quick, cal):
+    """Error against cost in the channel (channel_accuracy_case: ACC_CH_NX
+    cells long, area fraction ACC_CH_PHI, about 2900 particles, quick: 1
+    cell, about 700), over ACC_CH_T (quick: a fifth) from ACC_CH_SEEDS
+    initial positions (quick: 2), the same candidates as the gas's
+    (accuracy_candidates) against pairCollision hertzDMT at 70 GPa,
+    collisionResolutionSteps ACC_CH_RESOLUTION, checked at half and twice
+    that on the first seed. accuracy_channel_runs.csv, accuracy_channel.csv,
+    and accuracy.png with the gas's accuracy.csv beside it."""
+    nx = 1 if quick else ACC_CH_NX
+    dt = caseSetup.derive(caseSetup.parser().parse_args([]))["cloudDeltaT"]
+    steps = int(round((0.2 if quick else 1) * ACC_CH_T / dt))
+    seeds = ACC_CH_SEEDS[:2] if quick else ACC_CH_SEEDS
+
+    def make(d, model, seed, kwargs):
+        return channel_accuracy_case(d, model, cal, nx=nx, steps=steps, seed=seed, **kwargs)
+    rows = accuracy_runs(os.path.join(out, "cases", "accuracyChannel"), make, seeds,
+                         ACC_CH_RESOLUTION, quick, cal)
+    summary = write_accuracy(out, "accuracy_channel", rows)
+    plot_accuracy_scenes(out, channel=summary)
+    return summary
 
 
 # ---- stability -------------------------------------------------------------
@@ -1275,8 +1405,8 @@ def parse_args(argv=None):
                    help="fewer steps, sizes 2000 and 20000, fewer sweep points")
     p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
                    help="where the CSV/PNG go (cases under OUT/cases)")
-    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability",
-                                      "scaling", "speed"),
+    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy",
+                                      "accuracy-channel", "stability", "scaling", "speed"),
                    default="all", help="what to run")
     p.add_argument("--sizes", default=FULL_SIZES,
                    help="particle counts of the table, comma-separated; with --quick "
@@ -1315,6 +1445,8 @@ def main(argv=None):
         print(format_table(rows))
     if a.part in ("all", "accuracy"):
         part_accuracy(a.out, a.quick, cal)
+    if a.part == "accuracy-channel":     # not in all: its reference is not affordable yet
+        part_accuracy_channel(a.out, a.quick, cal)
     if a.part in ("all", "stability"):
         part_stability(a.out, a.quick, cal)
     if a.part in ("all", "scaling"):

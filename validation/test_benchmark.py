@@ -18,6 +18,10 @@
   than 5 times faster); the agglomerates
   of touching spheres across the periodic box; the errors and their
   standard errors of the summary against hand values.
+- the channel's accuracy scene: its density, seed, cohesion law and
+  softened pairModel hertzDMT written, other coefficients refused; its
+  agglomerates wrapped along the channel only; a few steps of it counted
+  as each model counts.
 """
 import csv
 import math
@@ -250,3 +254,59 @@ def test_accuracy_summary_errors():
     # the other resolution against the reference's run of its seed
     assert res["collisionError"] == pytest.approx(0.05)
     assert res["sizeError"] == pytest.approx(0.5)
+
+
+# ---- the accuracy part in the channel ------------------------------------------
+
+def test_channel_accuracy_case_builds_the_dense_channel(tmp_path):
+    case = bm.channel_accuracy_case(str(tmp_path / "ref"), "pairHertzDMT", steps=2, seed=3,
+                                    nx=1, young=1e10)
+    # one cell of H/32 along x at area fraction 0.2: 716 spheres
+    assert case["n"] == 716 and case["nx"] == 1
+    assert case["areaFraction"] == pytest.approx(bm.ACC_CH_PHI, abs=2e-4)
+    assert case["L"] == (pytest.approx(0.003 / 32, rel=1e-12), 1e3)
+    params = open(os.path.join(case["directory"], "system", "caseParameters")).read()
+    assert "seed                3;" in params
+    props = open(os.path.join(case["directory"], "constant",
+                              "kinematicCloudProperties")).read()
+    assert "collisionModel pairCollision;" in props and "pairModel       hertzDMT;" in props
+    assert "A                   %r;" % bm.rescaled_hamaker(1e10) in props
+    assert "youngsModulus   10000000000.0;" in props and "contactCounter" in props
+    hard = bm.channel_accuracy_case(str(tmp_path / "hard"), "cohesiveHardSphere", steps=2,
+                                    nx=1, coeffs=bm.hard_coeffs(cohesion="hertzDMT"))
+    params = open(os.path.join(hard["directory"], "system", "caseParameters")).read()
+    assert "cohesion            hertzDMT;" in params
+    # the channel's coefficients are caseSetup's: only the law can change
+    with pytest.raises(ValueError):
+        bm.channel_accuracy_case(str(tmp_path / "bad"), "cohesiveHardSphere", nx=1,
+                                 coeffs=bm.hard_coeffs(e=0.5))
+
+
+def test_channel_clusters_wrap_along_the_channel_only(tmp_path):
+    case = bm.channel_accuracy_case(str(tmp_path / "ch"), "pairHertzDMT", steps=2, nx=1)
+    L, H, z = case["L"][0], 0.003, 0.5 * 0.003 / 32
+    x = [[0.3 * bm.D, 0.5 * H], [L - 0.69 * bm.D, 0.5 * H],              # across the cyclic
+         [0.5 * L, 0.3 * bm.D], [0.5 * L, H - 0.3 * bm.D]]              # at the two walls
+    x = np.column_stack([x, np.full(len(x), z)])
+    hdg.write_cloud(case["directory"], x, np.zeros_like(x), bm.D, bm.RHO)
+    # the walls' rebound of the centre lets a sphere reach into them; a box
+    # wrapped across the walls too would join the last two
+    assert sorted(bm.clusters(case["directory"], "pairHertzDMT", case["L"])) == [1, 1, 2]
+
+
+def test_channel_accuracy_runs_count_as_the_models_do(tmp_path):
+    # 10 steps of the one-cell channel: the hard sphere's agglomerates by
+    # volume are its own counter's; the soft sphere's bound pairs are among
+    # its open contacts
+    cal = {"alpha": ALPHA, "gamma": GAMMA}
+    hard = bm.run_case(bm.channel_accuracy_case(
+        str(tmp_path / "hard"), "cohesiveHardSphere", cal, nx=1, steps=10,
+        coeffs=bm.hard_coeffs()))
+    out = bm.accuracy_outcome(hard, "cohesiveHardSphere", hard["L"])
+    assert out["collisions"] > 10 and out["steps"] == 10
+    assert out["agglomerations"] == bm.counts(hard["directory"], "cohesiveHardSphere")[1] > 0
+    soft = bm.run_case(bm.channel_accuracy_case(
+        str(tmp_path / "soft"), "pairHertzDMT", cal, nx=1, steps=10, young=1e6))
+    out = bm.accuracy_outcome(soft, "pairHertzDMT", soft["L"], bm.bound_energy("pairHertzDMT", 1e6))
+    assert out["collisions"] > 10
+    assert 0 <= out["agglomerations"] <= bm.counts(soft["directory"], "pairHertzDMT")[1]
