@@ -1111,7 +1111,7 @@ def plot_accuracy_scenes(out, gas=None, channel=None):
     for summary, scene, resolution in (
             (gas, "the cohesive gas: %d particles, area fraction 0.2, %g ms"
              % (ACC_N, 1e3 * ACC_T), ACC_RESOLUTION),
-            (channel, "the channel: H = 3 mm, Re 1000, %d cells long, area fraction %g, %g ms"
+            (channel, "the channel: H = 3 mm, Re 1000, %d cell long, area fraction %g, %g ms"
              % (ACC_CH_NX, ACC_CH_PHI, 1e3 * ACC_CH_T), ACC_CH_RESOLUTION)):
         if summary:
             runs = next(s for s in summary if s["name"] == "reference")
@@ -1123,13 +1123,14 @@ def plot_accuracy_scenes(out, gas=None, channel=None):
 # ---- accuracy in the channel -------------------------------------------------
 
 # The tutorial's channel (H = 3 mm, Re 1000, frozen Poiseuille flow, the
-# particles started with the fluid's velocity) at the gas's area fraction
-# and ACC_CH_NX cells long: collisions per CPU second go as the number
-# density (the soft sphere's sub-cycles cost per particle, its collisions go
-# as the density times the particles), so the tutorial's 0.044 would cost
-# 4.5 times more per collision; a short, periodic length is exact for the
-# flow, which does not depend on x
-ACC_CH_NX = 4
+# particles at the fluid's velocity) at the gas's area fraction, ACC_CH_NX
+# cells (9.4 d) long: collisions per CPU second go as the number density
+# (the soft sphere's sub-cycles cost per particle, its collisions go as the
+# density times the particles), so the tutorial's 0.044 would cost 4.5
+# times more per collision; the short periodic length is exact for the
+# flow, which does not depend on x, and the hard sphere collides and
+# agglomerates in it as in 4 cells (within 1.3 standard errors)
+ACC_CH_NX = 1
 ACC_CH_PHI = 0.2
 ACC_CH_T = 0.1e-3
 ACC_CH_SEEDS = (1, 2, 3, 4)
@@ -1139,14 +1140,15 @@ ACC_CH_RESOLUTION = 2.5
 def channel_accuracy_case(directory, model, cal=None, nx=ACC_CH_NX, phi=ACC_CH_PHI,
                           steps=10, seed=1, resolution=ACC_CH_RESOLUTION, coeffs=None,
                           young=E_HARD):
-    """channel_case nx cells long with the particles for area fraction phi,
-    seed ``seed``, for the accuracy part's models: cohesiveHardSphere
+    """channel_case nx cells long with the particles for area fraction phi
+    written at t = 0 (random, apart, clear of the walls, from ``seed``; with
+    the Poiseuille profile's velocity), for the accuracy part's models: cohesiveHardSphere
     (``coeffs``: the paper's but for the cohesion law), pairCollision (the
     calibrated pairSpringSliderDashpot) or pairHertzDMT (at Young's modulus
     ``young``, the adhesion rescaled; its wall model as the gas's, too soft
     to matter, so that every candidate's walls are the tutorial's rebound of
     the centre). The case's "box" is (L, 1e3): periodic along x only."""
-    options = ["-seed", str(seed)]
+    options = []
     if coeffs is not None:
         if hard_coeffs(cohesion=coeffs["cohesion"]) != coeffs:
             raise ValueError("the channel takes only the cohesion law of the coefficients")
@@ -1155,35 +1157,45 @@ def channel_accuracy_case(directory, model, cal=None, nx=ACC_CH_NX, phi=ACC_CH_P
     n = int(round(phi * nx * dx * caseSetup.N_CELLS_Y * dx / (math.pi * D ** 2 / 4)))
     case = channel_case(directory, n, "cohesiveHardSphere" if model == "pairHertzDMT" else model,
                         cal, resolution=resolution, steps=steps, nx=nx, options=options)
+    # The spheres written at t = 0, as the gas's, not injected: after an
+    # injection step the soft sphere at 1 GPa throws spheres at 40 m/s (its
+    # sub-cycles, set by the fastest, then follow and the tracking of fast
+    # spheres costs 25 times more); written, it does not
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    text = _sub(r"(?ms)^(\s*)injectionModels\s*\{.*?^\1\}", r"\1injectionModels\n\1{\n\1}",
+                text, "injectionModels")
     if model == "pairHertzDMT":
-        props = os.path.join(directory, "constant", "kinematicCloudProperties")
-        with open(props) as fh:
-            text = fh.read()
         text = with_contact_counter(with_young(text, young))
         text = _sub(r"(?m)^\s*collisionModel\s+cohesiveHardSphere;\n",
                     "    " + hertz_dmt_block(young, resolution), text, "collisionModel line")
-        with open(props, "w") as fh:
-            fh.write(text)
-    case["L"] = (nx * dx, 1e3)
+    with open(props, "w") as fh:
+        fh.write(text)
+    L, H = nx * dx, caseSetup.N_CELLS_Y * dx
+    xy = hdg.place_disks(n, D, L, H, np.random.default_rng(seed), periodic=(True, False))
+    u = 6 * caseSetup.derive(caseSetup.parser().parse_args([]))["Umean"] * xy[:, 1] / H * \
+        (1 - xy[:, 1] / H)
+    hdg.write_cloud(directory, np.column_stack([xy, np.full(n, 0.5 * dx)]),
+                    np.column_stack([u, np.zeros((n, 2))]), D, RHO)
+    case["L"] = (L, 1e3)
     return case
 
 
 def part_accuracy_channel(out, quick, cal):
     """Error against cost in the channel (channel_accuracy_case: ACC_CH_NX
-    cells long, area fraction ACC_CH_PHI, about 2900 particles, quick: 1
-    cell, about 700), over ACC_CH_T (quick: a fifth) from ACC_CH_SEEDS
-    initial positions (quick: 2), the same candidates as the gas's
+    cell long, area fraction ACC_CH_PHI, 716 particles), over ACC_CH_T
+    (quick: a fifth) from ACC_CH_SEEDS initial positions (quick: 2), the same candidates as the gas's
     (accuracy_candidates) against pairCollision hertzDMT at 70 GPa,
     collisionResolutionSteps ACC_CH_RESOLUTION, checked at half and twice
     that on the first seed. accuracy_channel_runs.csv, accuracy_channel.csv,
     and accuracy.png with the gas's accuracy.csv beside it."""
-    nx = 1 if quick else ACC_CH_NX
     dt = caseSetup.derive(caseSetup.parser().parse_args([]))["cloudDeltaT"]
     steps = int(round((0.2 if quick else 1) * ACC_CH_T / dt))
     seeds = ACC_CH_SEEDS[:2] if quick else ACC_CH_SEEDS
 
     def make(d, model, seed, kwargs):
-        return channel_accuracy_case(d, model, cal, nx=nx, steps=steps, seed=seed, **kwargs)
+        return channel_accuracy_case(d, model, cal, steps=steps, seed=seed, **kwargs)
     rows = accuracy_runs(os.path.join(out, "cases", "accuracyChannel"), make, seeds,
                          ACC_CH_RESOLUTION, quick, cal)
     summary = write_accuracy(out, "accuracy_channel", rows)

@@ -18,14 +18,17 @@
   than 5 times faster); the agglomerates
   of touching spheres across the periodic box; the errors and their
   standard errors of the summary against hand values.
-- the channel's accuracy scene: its density, seed, cohesion law and
-  softened pairModel hertzDMT written, other coefficients refused; its
+- the channel's accuracy scene: its density, its spheres written at t = 0
+  from the seed (apart, clear of the walls, at the flow's velocity), the
+  cohesion law and softened pairModel hertzDMT written, other coefficients
+  refused; its
   agglomerates wrapped along the channel only; a few steps of it counted
   as each model counts.
 """
 import csv
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -264,11 +267,26 @@ def test_channel_accuracy_case_builds_the_dense_channel(tmp_path):
     # one cell of H/32 along x at area fraction 0.2: 716 spheres
     assert case["n"] == 716 and case["nx"] == 1
     assert case["areaFraction"] == pytest.approx(bm.ACC_CH_PHI, abs=2e-4)
-    assert case["L"] == (pytest.approx(0.003 / 32, rel=1e-12), 1e3)
-    params = open(os.path.join(case["directory"], "system", "caseParameters")).read()
-    assert "seed                3;" in params
+    L, H = 0.003 / 32, 0.003
+    assert case["L"] == (pytest.approx(L, rel=1e-12), 1e3)
+    # written at t = 0, not injected: apart across the cyclic patch, clear
+    # of the walls, in the mesh's mid-plane, at the Poiseuille velocity
+    c = fl.read_cloud(case["directory"], "0")
+    x, U = c["positions"], c["U"]
+    assert len(x) == 716 and np.all(x[:, 2] == 0.5 * L)
+    assert np.all((x[:, 1] >= bm.D / 2) & (x[:, 1] <= H - bm.D / 2))
+    dx = x[:, None, :2] - x[None, :, :2]
+    dx[..., 0] -= L * np.round(dx[..., 0] / L)
+    dist = np.sqrt((dx ** 2).sum(-1)) + np.eye(716)
+    assert dist.min() > bm.D
+    assert np.allclose(U[:, 0], 30 * x[:, 1] / H * (1 - x[:, 1] / H), rtol=1e-12)
+    assert np.all(U[:, 1:] == 0)
+    other = bm.channel_accuracy_case(str(tmp_path / "other"), "pairHertzDMT", steps=2, seed=4,
+                                     nx=1)
+    assert not np.allclose(fl.read_cloud(other["directory"], "0")["positions"], x)
     props = open(os.path.join(case["directory"], "constant",
                               "kinematicCloudProperties")).read()
+    assert re.search(r"injectionModels\s*\{\s*\}", props)
     assert "collisionModel pairCollision;" in props and "pairModel       hertzDMT;" in props
     assert "A                   %r;" % bm.rescaled_hamaker(1e10) in props
     assert "youngsModulus   10000000000.0;" in props and "contactCounter" in props
