@@ -1051,6 +1051,8 @@ def _plot_accuracy(path, scenes):
     fig, rows = plt.subplots(len(scenes), 3, figsize=(15, 0.6 + 4.8 * len(scenes)),
                              squeeze=False)
     markers = dict(hardHamaker="o", hardHertzDMT="D", pairSSD="s")
+    # a candidate's colour the same in every scene, whichever ran
+    colours = {c[0]: "C%d" % i for i, c in enumerate(accuracy_candidates(False))}
     for axes, (summary, scene, resolution) in zip(rows, scenes):
         ref = next(s for s in summary if s["name"] == "reference")
         for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
@@ -1064,11 +1066,13 @@ def _plot_accuracy(path, scenes):
                 ax.errorbar([s["cost"]], [err],
                             yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
                                   [s[q + "ErrorSE"]]],
-                            fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
+                            fmt=markers.get(s["name"], "^"), color=colours.get(s["name"]),
+                            capsize=3, label=s["label"])
             se = {"collision": ref["collisionsSE"] / ref["collisions"],
                   "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
-            ax.axhline(se, color="k", ls="--", lw=0.8,
-                       label="reference's standard error (%d seeds)" % ref["seeds"])
+            if se > 0:      # (two seeds can agree exactly)
+                ax.axhline(se, color="k", ls="--", lw=0.8,
+                           label="reference's standard error (%d seeds)" % ref["seeds"])
             ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
                        label="reference's cost (70 GPa, resolution %g)" % resolution)
             for s in summary:
