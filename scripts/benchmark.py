@@ -20,6 +20,9 @@ Parts (--part, default all):
   (hamakerContact, hertzDMT) and the softened soft spheres, against
   pairCollision with pairModel hertzDMT at the particles' 70 GPa, resolved,
   over several initial gases: accuracy.csv, accuracy_runs.csv, accuracy.png;
+- accuracy-channel (not in all): the same in the tutorial's channel, short
+  and at the gas's area fraction: accuracy_channel.csv,
+  accuracy_channel_runs.csv, accuracy.png's second row;
 - stability: where each method breaks (stability_*.csv and .png).
 
     source scripts/env.sh
@@ -36,7 +39,7 @@ import shutil
 import sys
 
 from cohesivehs import TOP
-from cohesivehs.benchmark.accuracy import part_accuracy
+from cohesivehs.benchmark.accuracy import part_accuracy, part_accuracy_channel
 from cohesivehs.benchmark.calibrate import part_calibrate
 from cohesivehs.benchmark.core import SOLVER, calibrate, format_table
 from cohesivehs.benchmark.scaling import part_scaling
@@ -62,7 +65,8 @@ def parse_args(argv=None):
                    help="fewer steps, sizes 2000 and 20000, fewer sweep points")
     p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
                    help="where the CSV/PNG go (cases under OUT/cases)")
-    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy", "stability",
+    p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy",
+                                      "accuracy-channel", "stability",
                                       "scaling", "speed"),
                    default="all", help="what to run")
     p.add_argument("--sizes", default=FULL_SIZES,
@@ -102,6 +106,8 @@ def main(argv=None):
         print(format_table(rows))
     if a.part in ("all", "accuracy"):
         part_accuracy(a.out, a.quick, cal)
+    if a.part == "accuracy-channel":     # not in all: a CPU hour
+        part_accuracy_channel(a.out, a.quick, cal)
     if a.part in ("all", "stability"):
         part_stability(a.out, a.quick, cal)
     if a.part in ("all", "scaling"):

@@ -19,10 +19,16 @@ contactCounter cloud function.
   than 5 times faster); the agglomerates
   of touching spheres across the periodic box; the errors and their
   standard errors of the summary against hand values.
+- the channel's accuracy scene: its density, its spheres written at t = 0
+  from the seed (apart, clear of the walls, at the flow's velocity), the
+  cohesion law and softened pairModel hertzDMT written, other coefficients
+  refused; its agglomerates wrapped along the channel only; a few steps of
+  it counted as each model counts.
 """
 import csv
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -296,3 +302,74 @@ def test_phase_times_from_the_profiles_written(tmp_path):
                   [("cohesiveHardSphere::gather", 10, 1.6)])
     (serial / "constant").mkdir()
     assert core.phase_times(str(serial))["gather"] == pytest.approx(160.0)
+
+
+# ---- the accuracy part in the channel ------------------------------------------
+
+def test_channel_accuracy_case_builds_the_dense_channel(tmp_path):
+    case = accuracy.channel_accuracy_case(str(tmp_path / "ref"), "pairHertzDMT", steps=2, seed=3,
+                                    nx=1, young=1e10)
+    # one cell of H/32 along x at area fraction 0.2: 716 spheres
+    assert case["n"] == 716 and case["nx"] == 1
+    assert case["areaFraction"] == pytest.approx(accuracy.ACC_CH_PHI, abs=2e-4)
+    L, H = 0.003 / 32, 0.003
+    assert case["L"] == (pytest.approx(L, rel=1e-12), 1e3)
+    # written at t = 0, not injected: apart across the cyclic patch, clear
+    # of the walls, in the mesh's mid-plane, at the Poiseuille velocity
+    c = readers.read_cloud(case["directory"], "0")
+    x, U = c["positions"], c["U"]
+    assert len(x) == 716 and np.all(x[:, 2] == 0.5 * L)
+    assert np.all((x[:, 1] >= D / 2) & (x[:, 1] <= H - D / 2))
+    dx = x[:, None, :2] - x[None, :, :2]
+    dx[..., 0] -= L * np.round(dx[..., 0] / L)
+    dist = np.sqrt((dx ** 2).sum(-1)) + np.eye(716)
+    assert dist.min() > D
+    assert np.allclose(U[:, 0], 30 * x[:, 1] / H * (1 - x[:, 1] / H), rtol=1e-12)
+    assert np.all(U[:, 1:] == 0)
+    other = accuracy.channel_accuracy_case(str(tmp_path / "other"), "pairHertzDMT", steps=2, seed=4,
+                                     nx=1)
+    assert not np.allclose(readers.read_cloud(other["directory"], "0")["positions"], x)
+    props = open(os.path.join(case["directory"], "constant",
+                              "kinematicCloudProperties")).read()
+    assert re.search(r"injectionModels\s*\{\s*\}", props)
+    assert "collisionModel pairCollision;" in props and "pairModel       hertzDMT;" in props
+    assert "A                   %r;" % rc.rescaled_hamaker(1e10) in props
+    assert "youngsModulus   10000000000.0;" in props and "contactCounter" in props
+    hard = accuracy.channel_accuracy_case(str(tmp_path / "hard"), "cohesiveHardSphere", steps=2,
+                                    nx=1, coeffs=models.hard_coeffs(cohesion="hertzDMT"))
+    params = open(os.path.join(hard["directory"], "system", "caseParameters")).read()
+    assert "cohesion            hertzDMT;" in params
+    # the channel's coefficients are caseSetup's: only the law can change
+    with pytest.raises(ValueError):
+        accuracy.channel_accuracy_case(str(tmp_path / "bad"), "cohesiveHardSphere", nx=1,
+                                 coeffs=models.hard_coeffs(e=0.5))
+
+
+def test_channel_clusters_wrap_along_the_channel_only(tmp_path):
+    case = accuracy.channel_accuracy_case(str(tmp_path / "ch"), "pairHertzDMT", steps=2, nx=1)
+    L, H, z = case["L"][0], 0.003, 0.5 * 0.003 / 32
+    x = [[0.3 * D, 0.5 * H], [L - 0.69 * D, 0.5 * H],              # across the cyclic
+         [0.5 * L, 0.3 * D], [0.5 * L, H - 0.3 * D]]              # at the two walls
+    x = np.column_stack([x, np.full(len(x), z)])
+    hdg.write_cloud(case["directory"], x, np.zeros_like(x), D, RHO)
+    # the walls' rebound of the centre lets a sphere reach into them; a box
+    # wrapped across the walls too would join the last two
+    assert sorted(accuracy.clusters(case["directory"], "pairHertzDMT", case["L"])) == [1, 1, 2]
+
+
+def test_channel_accuracy_runs_count_as_the_models_do(tmp_path):
+    # 10 steps of the one-cell channel: the hard sphere's agglomerates by
+    # volume are its own counter's; the soft sphere's bound pairs are among
+    # its open contacts
+    cal = {"alpha": ALPHA, "gamma": GAMMA}
+    hard = core.run_case(accuracy.channel_accuracy_case(
+        str(tmp_path / "hard"), "cohesiveHardSphere", cal, nx=1, steps=10,
+        coeffs=models.hard_coeffs()))
+    out = accuracy.accuracy_outcome(hard, "cohesiveHardSphere", hard["L"])
+    assert out["collisions"] > 10 and out["steps"] == 10
+    assert out["agglomerations"] == core.counts(hard["directory"], "cohesiveHardSphere")[1] > 0
+    soft = core.run_case(accuracy.channel_accuracy_case(
+        str(tmp_path / "soft"), "pairHertzDMT", cal, nx=1, steps=10, young=1e6))
+    out = accuracy.accuracy_outcome(soft, "pairHertzDMT", soft["L"], accuracy.bound_energy("pairHertzDMT", 1e6))
+    assert out["collisions"] > 10
+    assert 0 <= out["agglomerations"] <= core.counts(soft["directory"], "pairHertzDMT")[1]

@@ -1,14 +1,19 @@
 """Accuracy against a resolved reference: error against cost on the
 cohesive gas, against pairCollision with pairModel hertzDMT at 70 GPa
 (accuracy.csv, accuracy_runs.csv, accuracy.png)."""
+import csv
 import math
 import os
 
 import numpy as np
 
 from .. import readers
+from ..cases import channel as channel_cases
+from ..cases import gas as gas_cases
 from ..cases.gas import gas_case
-from ..cases.models import E_SOFT, hard_coeffs
+from ..cases.models import (E_SOFT, hard_coeffs, hertz_dmt_block, with_contact_counter,
+                            with_young)
+from ..foamfile import replace_one
 from ..materials import DC, D, E, NU, RHO, effective_modulus
 from ..theory.contact import rescaled_hamaker
 from .core import clean_fields, last_time, counts, run_case, write_csv
@@ -123,6 +128,41 @@ def accuracy_candidates(quick):
     return out
 
 
+def accuracy_runs(folder, make, seeds, resolution, quick, cal):
+    """Every run of a scene's accuracy part, one after the other, as rows:
+    the reference (pairHertzDMT at 70 GPa, collisionResolutionSteps
+    ``resolution``) at half and twice the resolution on the first seed,
+    then on every seed, then each candidate on every seed. ``make(directory,
+    model, seed, kwargs)`` builds a case (gas_case or channel_accuracy_case)."""
+    rows = []
+
+    def run(name, label, model, seed, kwargs):
+        d = os.path.join(folder, "%s_seed%d" % (name, seed))
+        case = make(d, model, seed, kwargs)
+        run_case(case)
+        energy = None if model == "cohesiveHardSphere" else \
+            bound_energy(model, kwargs.get("young"), cal)
+        row = dict(name=name, label=label, model=model, seed=seed, N=case["n"],
+                   T=case["steps"] * case["deltaT"], resolution=kwargs.get("resolution", ""),
+                   **accuracy_outcome(case, model, case["L"], energy))
+        rows.append(row)
+        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
+                                   "fraction", "cost", "subCycles")}, flush=True)
+        clean_fields(d)
+
+    ref_kw = {"young": E, "resolution": resolution}
+    for res in (resolution / 2, 2 * resolution):
+        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
+            seeds[0], dict(ref_kw, resolution=res))
+    for seed in seeds:
+        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
+            seed, ref_kw)
+    for name, label, model, kw in accuracy_candidates(quick):
+        for seed in seeds:
+            run(name, label, model, seed, kw)
+    return rows
+
+
 def part_accuracy(out, quick, cal):
     """Error against cost on the cohesive gas (area fraction 0.2, u_scale
     5 cm/s, step 4e-6 s), ACC_N particles (quick: 300) over ACC_T
@@ -141,39 +181,23 @@ def part_accuracy(out, quick, cal):
     dt = 0.02 * D / 0.05
     steps = int(round((0.4 if quick else 1) * ACC_T / dt))
     seeds = ACC_SEEDS[:2] if quick else ACC_SEEDS
-    rows = []
 
-    def run(name, label, model, seed, kwargs):
-        d = os.path.join(out, "cases", "accuracy", "%s_seed%d" % (name, seed))
-        case = gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n,
-                        **kwargs)
-        run_case(case)
-        energy = None if model == "cohesiveHardSphere" else \
-            bound_energy(model, kwargs.get("young"), cal)
-        row = dict(name=name, label=label, model=model, seed=seed, N=n,
-                   T=steps * dt, resolution=kwargs.get("resolution", ""),
-                   **accuracy_outcome(case, model, case["L"], energy))
-        rows.append(row)
-        print({k: row[k] for k in ("name", "seed", "collisions", "agglomerations",
-                                   "fraction", "cost", "subCycles")}, flush=True)
-        clean_fields(d)
-        return row
+    def make(d, model, seed, kwargs):
+        return gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n, **kwargs)
+    rows = accuracy_runs(os.path.join(out, "cases", "accuracy"), make, seeds, ACC_RESOLUTION,
+                         quick, cal)
+    summary = write_accuracy(out, "accuracy", rows)
+    plot_accuracy_scenes(out, gas=summary)
+    return summary
 
-    ref_kw = {"young": E, "resolution": ACC_RESOLUTION}
-    for res in (ACC_RESOLUTION / 2, 2 * ACC_RESOLUTION):
-        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
-            seeds[0], dict(ref_kw, resolution=res))
-    for seed in seeds:
-        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
-            seed, ref_kw)
-    for name, label, model, kw in accuracy_candidates(quick):
-        for seed in seeds:
-            run(name, label, model, seed, kw)
-    write_csv(os.path.join(out, "accuracy_runs.csv"), rows, list(rows[-1]))
+
+def write_accuracy(out, stem, rows):
+    """<stem>_runs.csv (the rows) and <stem>.csv (their summary), printed;
+    returns the summary."""
+    write_csv(os.path.join(out, stem + "_runs.csv"), rows, list(rows[-1]))
     summary = accuracy_summary(rows)
-    write_csv(os.path.join(out, "accuracy.csv"), summary, list(summary[0]))
+    write_csv(os.path.join(out, stem + ".csv"), summary, list(summary[0]))
     print(format_accuracy(summary))
-    _plot_accuracy(os.path.join(out, "accuracy.png"), summary, n, steps * dt)
     return summary
 
 
@@ -244,43 +268,168 @@ def format_accuracy(summary):
     return "\n".join(lines)
 
 
-def _plot_accuracy(path, summary, n, T):
+def _plot_accuracy(path, scenes):
+    """Error against cost, a row of three panels per scene: scenes is a list
+    of (summary, title, the reference's resolution)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, 3, figsize=(15, 5.4))
-    ref = next(s for s in summary if s["name"] == "reference")
+    fig, rows = plt.subplots(len(scenes), 3, figsize=(15, 0.6 + 4.8 * len(scenes)),
+                             squeeze=False)
     markers = dict(hardHamaker="o", hardHertzDMT="D", pairSSD="s")
-    for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
-                         (axes[1], "fraction", "error in agglomerated fraction"),
-                         (axes[2], "size", "error in agglomerate sizes (total variation)")):
-        floor = 1e-4
-        for s in summary:
-            if s["name"].startswith("reference"):
-                continue
-            err = max(s[q + "Error"], floor)
-            ax.errorbar([s["cost"]], [err], yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
-                                                  [s[q + "ErrorSE"]]],
-                        fmt=markers.get(s["name"], "^"), capsize=3, label=s["label"])
-        se = {"collision": ref["collisionsSE"] / ref["collisions"],
-              "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
-        ax.axhline(se, color="k", ls="--", lw=0.8,
-                   label="reference's standard error (%d seeds)" % ref["seeds"])
-        ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
-                   label="reference's cost (70 GPa, resolution %d)" % ACC_RESOLUTION)
-        for s in summary:
-            if s["name"].startswith("reference_res"):
-                ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
-                        label="reference, one seed, %s" % s["label"].split(" at ")[1])
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("cost: CPU s per simulated s")
-        ax.set_ylabel(title + " (floor %g)" % floor)
-        ax.grid(True, which="both", alpha=0.3)
-    handles, labels = axes[0].get_legend_handles_labels()
+    # a candidate's colour the same in every scene, whichever ran
+    colours = {c[0]: "C%d" % i for i, c in enumerate(accuracy_candidates(False))}
+    for axes, (summary, scene, resolution) in zip(rows, scenes):
+        ref = next(s for s in summary if s["name"] == "reference")
+        for ax, q, title in ((axes[0], "collision", "relative error in collisions"),
+                             (axes[1], "fraction", "error in agglomerated fraction"),
+                             (axes[2], "size", "error in agglomerate sizes (total variation)")):
+            floor = 1e-4
+            for s in summary:
+                if s["name"].startswith("reference"):
+                    continue
+                err = max(s[q + "Error"], floor)
+                ax.errorbar([s["cost"]], [err],
+                            yerr=[[min(s[q + "ErrorSE"], err - floor * 0.5)],
+                                  [s[q + "ErrorSE"]]],
+                            fmt=markers.get(s["name"], "^"), color=colours.get(s["name"]),
+                            capsize=3, label=s["label"])
+            se = {"collision": ref["collisionsSE"] / ref["collisions"],
+                  "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
+            if se > 0:      # (two seeds can agree exactly)
+                ax.axhline(se, color="k", ls="--", lw=0.8,
+                           label="reference's standard error (%d seeds)" % ref["seeds"])
+            ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
+                       label="reference's cost (70 GPa, resolution %g)" % resolution)
+            for s in summary:
+                if s["name"].startswith("reference_res"):
+                    ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
+                            label="reference, one seed, %s" % s["label"].split(" at ")[1])
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("cost: CPU s per simulated s")
+            ax.set_ylabel(title + " (floor %g)" % floor)
+            ax.grid(True, which="both", alpha=0.3)
+        axes[1].set_title(scene, fontsize=9)
+    handles, labels = rows[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5)
-    fig.suptitle("cohesive gas, %d particles, %.2g ms, against pairCollision hertzDMT at "
-                 "70 GPa" % (n, 1e3 * T), fontsize=10)
-    fig.tight_layout(rect=(0, 0.13, 1, 1))
+    fig.suptitle("error against cost, against pairCollision hertzDMT at 70 GPa", fontsize=10)
+    fig.tight_layout(rect=(0, 0.6 / (0.6 + 4.8 * len(scenes)) + 0.04, 1, 1))
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def read_accuracy(path):
+    """accuracy.csv or accuracy_channel.csv back as a summary (numbers as
+    floats), or None when there is none."""
+    if not os.path.isfile(path):
+        return None
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    for r in rows:
+        for k, v in r.items():
+            if k not in ("name", "label"):
+                r[k] = float(v) if v != "" else float("nan")
+    return rows
+
+
+def plot_accuracy_scenes(out, gas=None, channel=None):
+    """accuracy.png with each scene whose summary is given or in out."""
+    scenes = []
+    gas = gas or read_accuracy(os.path.join(out, "accuracy.csv"))
+    channel = channel or read_accuracy(os.path.join(out, "accuracy_channel.csv"))
+    for summary, scene, resolution in (
+            (gas, "the cohesive gas: %d particles, area fraction 0.2, %g ms"
+             % (ACC_N, 1e3 * ACC_T), ACC_RESOLUTION),
+            (channel, "the channel: H = 3 mm, Re 1000, %d cell long, area fraction %g, %g ms"
+             % (ACC_CH_NX, ACC_CH_PHI, 1e3 * ACC_CH_T), ACC_CH_RESOLUTION)):
+        if summary:
+            runs = next(s for s in summary if s["name"] == "reference")
+            scenes.append((summary, "%s (reference over %d seeds)" % (scene, runs["seeds"]),
+                           resolution))
+    _plot_accuracy(os.path.join(out, "accuracy.png"), scenes)
+
+
+# ---- accuracy in the channel -------------------------------------------------
+
+# The tutorial's channel (H = 3 mm, Re 1000, frozen Poiseuille flow, the
+# particles at the fluid's velocity) at the gas's area fraction, ACC_CH_NX
+# cells (9.4 d) long: collisions per CPU second go as the number density
+# (the soft sphere's sub-cycles cost per particle, its collisions go as the
+# density times the particles), so the tutorial's 0.044 would cost 4.5
+# times more per collision; the short periodic length is exact for the
+# flow, which does not depend on x, and the hard sphere collides and
+# agglomerates in it as in 4 cells (within 1.3 standard errors)
+ACC_CH_NX = 1
+ACC_CH_PHI = 0.2
+ACC_CH_T = 0.1e-3
+ACC_CH_SEEDS = (1, 2, 3, 4)
+ACC_CH_RESOLUTION = 2.5
+
+
+def channel_accuracy_case(directory, model, cal=None, nx=ACC_CH_NX, phi=ACC_CH_PHI,
+                          steps=10, seed=1, resolution=ACC_CH_RESOLUTION, coeffs=None,
+                          young=E):
+    """channel_case nx cells long with the particles for area fraction phi
+    written at t = 0 (random, apart, clear of the walls, from ``seed``; with
+    the Poiseuille profile's velocity), for the accuracy part's models:
+    cohesiveHardSphere (``coeffs``: the paper's but for the cohesion law), pairCollision (the
+    calibrated pairSpringSliderDashpot) or pairHertzDMT (at Young's modulus
+    ``young``, the adhesion rescaled; its wall model as the gas's, too soft
+    to matter, so that every candidate's walls are the tutorial's rebound of
+    the centre). The case's "box" is (L, 1e3): periodic along x only."""
+    options = []
+    if coeffs is not None:
+        if hard_coeffs(cohesion=coeffs["cohesion"]) != coeffs:
+            raise ValueError("the channel takes only the cohesion law of the coefficients")
+        options += ["-cohesion", coeffs["cohesion"]]
+    dx = channel_cases.parser().parse_args([]).H / channel_cases.N_CELLS_Y
+    n = int(round(phi * nx * dx * channel_cases.N_CELLS_Y * dx / (math.pi * D ** 2 / 4)))
+    case = channel_cases.channel_case(
+        directory, n, "cohesiveHardSphere" if model == "pairHertzDMT" else model, cal,
+        resolution=resolution, steps=steps, nx=nx, options=options)
+    # The spheres written at t = 0, as the gas's, not injected: after an
+    # injection step the soft sphere at 1 GPa throws spheres at 40 m/s (its
+    # sub-cycles, set by the fastest, then follow and the tracking of fast
+    # spheres costs 25 times more); written, it does not
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    text = replace_one(r"(?ms)^(\s*)injectionModels\s*\{.*?^\1\}",
+                       r"\1injectionModels\n\1{\n\1}", text, "injectionModels")
+    if model == "pairHertzDMT":
+        text = with_contact_counter(with_young(text, young))
+        text = replace_one(r"(?m)^\s*collisionModel\s+cohesiveHardSphere;\n",
+                           "    " + hertz_dmt_block(young, resolution), text,
+                           "collisionModel line")
+    with open(props, "w") as fh:
+        fh.write(text)
+    L, H = nx * dx, channel_cases.N_CELLS_Y * dx
+    xy = gas_cases.place_disks(n, D, L, H, np.random.default_rng(seed), periodic=(True, False))
+    Umean = channel_cases.derive(channel_cases.parser().parse_args([]))["Umean"]
+    u = 6 * Umean * xy[:, 1] / H * (1 - xy[:, 1] / H)
+    gas_cases.write_cloud(directory, np.column_stack([xy, np.full(n, 0.5 * dx)]),
+                          np.column_stack([u, np.zeros((n, 2))]), D, RHO)
+    case["L"] = (L, 1e3)
+    return case
+
+
+def part_accuracy_channel(out, quick, cal):
+    """Error against cost in the channel (channel_accuracy_case: ACC_CH_NX
+    cell long, area fraction ACC_CH_PHI, 716 particles), over ACC_CH_T
+    (quick: a fifth) from ACC_CH_SEEDS initial positions (quick: 2), the
+    same candidates as the gas's (accuracy_candidates) against pairCollision hertzDMT at 70 GPa,
+    collisionResolutionSteps ACC_CH_RESOLUTION, checked at half and twice
+    that on the first seed. accuracy_channel_runs.csv, accuracy_channel.csv,
+    and accuracy.png with the gas's accuracy.csv beside it."""
+    dt = channel_cases.derive(channel_cases.parser().parse_args([]))["cloudDeltaT"]
+    steps = int(round((0.2 if quick else 1) * ACC_CH_T / dt))
+    seeds = ACC_CH_SEEDS[:2] if quick else ACC_CH_SEEDS
+
+    def make(d, model, seed, kwargs):
+        return channel_accuracy_case(d, model, cal, steps=steps, seed=seed, **kwargs)
+    rows = accuracy_runs(os.path.join(out, "cases", "accuracyChannel"), make, seeds,
+                         ACC_CH_RESOLUTION, quick, cal)
+    summary = write_accuracy(out, "accuracy_channel", rows)
+    plot_accuracy_scenes(out, channel=summary)
+    return summary

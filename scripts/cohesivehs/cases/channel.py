@@ -470,7 +470,8 @@ def main(argv=None, folder=CHANNEL):
 
 
 def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t=None,
-                 coeffs=None, ranks=1, velocity="fluid", height=None, walls="elastic"):
+                 coeffs=None, ranks=1, velocity="fluid", height=None, walls="elastic",
+                 nx=None, options=()):
     """The paper's channel (tutorials/channelAgglomeration) with n particles at
     the tutorial's number density (20000 in 128 x 32 cells): a channel of
     round(128 n/20000) cells along x (density within 2% of the tutorial's),
@@ -479,9 +480,11 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
     soft sphere's sub-cycle count, set by the fastest particle, is steady
     from the first step). ``height``: the channel's H [m] (caseSetup's
     default if None). ``walls``: the channel's -walls (elastic: the paper's;
-    adhesive: the wall law, deposition on). Runs blockMesh."""
-    nx = max(4, int(round(N_CELLS_X * n / 20000)))
-    common = ["-particles", str(n), "-velocity", velocity, "-walls", walls]
+    adhesive: the wall law, deposition on); ``nx``: the cells along x, for
+    another density; ``options``: more of the channel's options. Runs
+    blockMesh."""
+    nx = nx or max(4, int(round(N_CELLS_X * n / 20000)))
+    common = ["-particles", str(n), "-velocity", velocity, "-walls", walls] + list(options)
     if height:
         common += ["-H", repr(height)]
     v0 = derive(parser().parse_args(common))
