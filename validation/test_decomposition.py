@@ -389,7 +389,9 @@ def property_counters(path):
     """The cohesiveHardSphere counters of a kinematicCloudOutputProperties."""
     with open(path) as fh:
         text = fh.read()
-    block = re.search(r"\bcohesiveHardSphere\s*\{([^{}]*)\}", text)
+    # to the block's own closing line: a list inside it may be written
+    # uniform, in braces (patchWallCollisions 9{0})
+    block = re.search(r"\bcohesiveHardSphere\s*\{(.*?)^\s*\}\s*$", text, re.M | re.S)
     assert block, path
     return {key: int(value) for key, value in re.findall(r"(\w+)\s+(-?\d+);", block.group(1))}
 
