@@ -46,12 +46,16 @@ def calibrate(cache=None):
     return cal
 
 
+# A benchmark run may take most of an hour (a 70 GPa reference under load)
+RUN_TIMEOUT = 3600
+
+
 def run_case(case):
     """blockMesh (unless there is a mesh) and the solver; adds peakMB."""
     d = case["directory"]
     if not os.path.isdir(os.path.join(d, "constant", "polyMesh")):
-        run_application(d, ["blockMesh"])
-    case["peakMB"] = run_application(d, [SOLVER])
+        run_application(d, ["blockMesh"], timeout=RUN_TIMEOUT)
+    case["peakMB"] = run_application(d, [SOLVER], timeout=RUN_TIMEOUT)
     case["log"] = parse_log(os.path.join(d, "log." + SOLVER))
     return case
 

@@ -8,8 +8,8 @@ import time
 from ..cases.channel import channel_case
 from ..foamfile import replace_one
 from ..run import check_exit, run_application
-from .core import (PROFILING, SCALING_PHASES, SOLVER, TIME_LINE, counts, phase_times,
-                   write_csv)
+from .core import (PROFILING, RUN_TIMEOUT, SCALING_PHASES, SOLVER, TIME_LINE, counts,
+                   phase_times, write_csv)
 
 
 SCALING_SIZES = (20000, 200000)
@@ -78,7 +78,7 @@ def part_scaling(out, quick):
             if ranks == 1:
                 stamps = run_timed([SOLVER], directory, log)
             else:
-                run_application(directory, ["decomposePar"])
+                run_application(directory, ["decomposePar"], timeout=RUN_TIMEOUT)
                 stamps = run_timed(["mpirun", "--oversubscribe", "-np", str(ranks), SOLVER,
                                     "-parallel"], directory, log)
             wall = (stamps[-1] - stamps[skip]) / (len(stamps) - 1 - skip)

@@ -10,8 +10,8 @@ from ..cases.gas import gas_case
 from ..foamfile import exact, replace_entries, replace_one, set_entries
 from ..materials import D
 from ..run import run_application
-from .core import (PROFILING, SCALING_PHASES, SOLVER, parse_log, phase_times, run_case,
-                   step_cost, write_csv)
+from .core import (PROFILING, RUN_TIMEOUT, SCALING_PHASES, SOLVER, parse_log, phase_times,
+                   run_case, step_cost, write_csv)
 
 
 SPEED_HEIGHT = 0.01     # the channel of issue 15: 1 cm, about 9 d a step
@@ -57,7 +57,7 @@ def _timed_restart(directory, start, steps, dt, profile=False):
         text += PROFILING
     with open(control, "w") as fh:
         fh.write(text)
-    peak = run_application(directory, [SOLVER])
+    peak = run_application(directory, [SOLVER], timeout=RUN_TIMEOUT)
     log = os.path.join(directory, "log." + SOLVER)
     cost = step_cost(parse_log(log), 3)
     phases = phase_times(directory) if profile else None
@@ -112,7 +112,7 @@ def part_speed(out, quick, only=None):
                                      delta_t=dt)["directory"]
                      for model, name in (("none", "none"), ("hard", "cohesiveHardSphere"))}
             for d in cases.values():
-                run_application(d, ["blockMesh"])
+                run_application(d, ["blockMesh"], timeout=RUN_TIMEOUT)
         per_run = (2e5 if quick else 4e6) / (n * factor)
         steps = int(min(200, max(10, per_run)))
         runs = 3 if (quick or n > 20000) else 5
