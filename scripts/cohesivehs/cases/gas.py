@@ -485,7 +485,7 @@ def tiles(count):
 def gas_case(directory, n, model, cal=None, resolution=12, steps=50, delta_t=None,
              phi=0.2, u_scale=0.05, seed=1, base=2000, coeffs=None, soft=None,
              young=E):
-    """The periodic hard-disk gas (validation/hard_disk_gas.py) of n particles,
+    """The periodic hard-disk gas (make_case) of n particles,
     the channel's spheres, at area fraction phi. Above ``base`` particles the
     box is a tx x ty tiling of the base box's random positions (apart
     across the tiles' faces, as the base box is periodic) with velocities
