@@ -16,6 +16,10 @@ License
 #include "mathematicalConstants.H"
 #include "profiling.H"
 
+#ifdef __GLIBC__
+    #include <malloc.h>
+#endif
+
 // * * * * * * * * * * * * * * * Private Classes * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -568,6 +572,11 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())
     );
     range_ = range;
+#ifdef __GLIBC__
+    // Give back the octrees' memory (tens of MB on a large mesh, in many
+    // small blocks that glibc would otherwise keep)
+    malloc_trim(0);
+#endif
 
     List<stepCollisions::wallFace> walls;
     labelListList cellWalls;
@@ -1659,12 +1668,50 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
+void Foam::CohesiveHardSphere<CloudType>::updateInteractionLists
+(
+    const scalar dt
+)
+{
+    // Reach within the step: contact plus both particles' paths, doubled
+    // for paths changed by collisions; the same on every processor. From
+    // the parcels (a non-finite velocity is left to gather() to report)
+    scalar rMax = 0;
+    scalar UMax = 0;
+    for (const parcelType& p : this->owner())
+    {
+        rMax = max(rMax, 0.5*p.d());
+        const scalar magU = mag(p.U());
+        if (std::isfinite(magU))
+        {
+            UMax = max(UMax, magU);
+        }
+    }
+    reduce(rMax, maxOp<scalar>());
+    reduce(UMax, maxOp<scalar>());
+    const scalar range = 2*rMax + 4*UMax*dt;
+    if (rMax > 0 && (!il_.valid() || range > range_))
+    {
+        // Particles pick up the fluid's speed: allow for it at once rather
+        // than rebuild as they do
+        const scalar UFluid =
+            gMax(mag(this->owner().U())().primitiveField());
+        buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
+    }
+}
+
+
+template<class CloudType>
 typename Foam::CohesiveHardSphere<CloudType>::books
 Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
 {
     addProfiling(gather, "cohesiveHardSphere::gather");
 
     undoInjectionMove(dt);
+
+    // Before the spheres are gathered: InteractionLists' build holds
+    // octrees of every cell for a while, and should meet no step lists
+    updateInteractionLists(dt);
 
     // The books before the step, from the spheres gathered (each parcel is
     // one particle of the parcel's mass)
@@ -1698,27 +1745,6 @@ bool Foam::CohesiveHardSphere<CloudType>::referPhase
 )
 {
     addProfiling(refer, "cohesiveHardSphere::refer");
-
-    // Reach within the step: contact plus both particles' paths, doubled
-    // for paths changed by collisions; the same on every processor
-    scalar rMax = 0;
-    scalar UMax = 0;
-    for (const sphere& s : input_.spheres)
-    {
-        rMax = max(rMax, s.r);
-        UMax = max(UMax, mag(s.U));
-    }
-    reduce(rMax, maxOp<scalar>());
-    reduce(UMax, maxOp<scalar>());
-    const scalar range = 2*rMax + 4*UMax*dt;
-    if (rMax > 0 && (!il_.valid() || range > range_))
-    {
-        // Particles pick up the fluid's speed: allow for it at once rather
-        // than rebuild as they do
-        const scalar UFluid =
-            gMax(mag(this->owner().U())().primitiveField());
-        buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
-    }
 
     if (!il_.valid())
     {

@@ -374,6 +374,10 @@ private:
         //- Build il_ for at least this range, and the wall lists from it
         void buildInteractionLists(const scalar range);
 
+        //- (Re)build il_ if the step's reach (from the parcels) exceeds its
+        //  range
+        void updateInteractionLists(const scalar dt);
+
         //- The wall faces in range of this processor's cells: its own and
         //  those InteractionLists refers (beyond cyclic and processor
         //  patches, in this processor's frame)
@@ -458,12 +462,12 @@ private:
     // Phases of a step, in the order collide() runs them; each is the
     // profiling trigger cohesiveHardSphere::<phase>
 
-        //- Gather: parcels injected in the step moved back, the spheres
+        //- Gather: parcels injected in the step moved back, the
+        //  interaction lists (re)built for the step's reach, the spheres
         //  gathered, the books before the step
         books gatherPhase(const scalar dt);
 
-        //- Refer: the interaction lists (re)built for the step's reach,
-        //  the periodic images (decomposed: the referred particles and
+        //- Refer: the periodic images (decomposed: the referred particles and
         //  every processor's spheres on the master); false when there is
         //  no particle on any processor (nParcels: all processors')
         bool referPhase(const scalar dt, const label nParcels);

@@ -671,30 +671,32 @@ void Foam::stepCollisions::run
     }
     gridU_ /= max(n, label(1));
 
-    // The grid's items: the given spheres, then their images
-    const label nItems = n + images.size() + fixed_.size();
-    clearWithRoom(items_, nItems - n);
-    // The grid's boxes of the last step are this step's storage
-    grid_.release(startBoxes_);
-    clearWithRoom(startBoxes_, nItems);
+    // The grid's items: the given spheres, their images, the deposits
+    clearWithRoom(items_, images.size() + fixed_.size());
     imageShifts_.clear();
-    forAll(spheres_, i)
-    {
-        startBoxes_.append(pathBox(i, 0));
-    }
     for (const image& im : images)
     {
-        const boundBox& bb = startBoxes_[im.index];
         items_.append(im);
-        startBoxes_.append(boundBox(bb.min() + im.shift, bb.max() + im.shift));
         imageShifts_(im.index).append(im.shift);
     }
     forAll(fixed_, d)
     {
         items_.append(image{-1 - d, Zero});
-        startBoxes_.append(fixedBox(d, 0));
     }
-    grid_.reset(startBoxes_);
+    grid_.reset
+    (
+        n + items_.size(),
+        [this](const label p)
+        {
+            const image im(item(p));
+            if (im.index < 0)
+            {
+                return fixedBox(-1 - im.index, 0);
+            }
+            const boundBox bb(pathBox(im.index, 0));
+            return boundBox(bb.min() + im.shift, bb.max() + im.shift);
+        }
+    );
 
     // Pairs of a sphere with a sphere or an image (items after the given
     // spheres); a pair of two images repeats a pair with one of them

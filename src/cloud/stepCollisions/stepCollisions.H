@@ -255,9 +255,6 @@ private:
         //- Velocity of the frame in which the grid holds the swept boxes
         vector gridU_;
 
-        //- Boxes the given spheres and their images sweep
-        DynamicList<boundBox> startBoxes_;
-
         //- States; position x at time tLast_
         DynamicList<sphere> spheres_;
         DynamicList<scalar> tLast_;

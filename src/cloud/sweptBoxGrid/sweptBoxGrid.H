@@ -16,6 +16,10 @@ Description
     The boxes given to reset() are sorted into the bins at once
     (counting sort, linear in their number); boxes of paths that change
     within the step are added later, each into a list of its own bins.
+    Boxes are held in single precision relative to the grid's origin,
+    rounded outward: they contain the boxes given, so that no overlap is
+    lost, at half the memory (a few more candidates, of no contact, in a
+    domain many orders of magnitude larger than the boxes).
     The bin size follows the boxes (twice their mean largest side), and is
     enlarged when the bins would outnumber the boxes, so that memory and
     time stay linear in the number of spheres for any spread of the
@@ -35,6 +39,7 @@ SourceFiles
 #include "labelVector.H"
 #include "DynamicList.H"
 #include "Map.H"
+#include "clearWithRoom.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,10 +52,28 @@ namespace Foam
 
 class sweptBoxGrid
 {
+    // Private data types
+
+        //- A box relative to the origin, rounded outward to floats
+        struct floatBox
+        {
+            float lo[3];
+            float hi[3];
+
+            bool overlaps(const floatBox& b) const
+            {
+                return
+                    lo[0] <= b.hi[0] && b.lo[0] <= hi[0]
+                 && lo[1] <= b.hi[1] && b.lo[1] <= hi[1]
+                 && lo[2] <= b.hi[2] && b.lo[2] <= hi[2];
+            }
+        };
+
+
     // Private data
 
         //- Box of each item: those given, then those added
-        DynamicList<boundBox> boxes_;
+        DynamicList<floatBox> boxes_;
 
         point origin_;
 
@@ -67,7 +90,7 @@ class sweptBoxGrid
 
         //- Their boxes, bin by bin, for a pair search that reads memory in
         //  order
-        DynamicList<boundBox> binBoxes_;
+        DynamicList<floatBox> binBoxes_;
 
         //- Items added, by bin
         Map<DynamicList<label>> added_;
@@ -79,20 +102,22 @@ class sweptBoxGrid
 
     // Private Member Functions
 
-        //- Lowest and highest bin (i, j, k) the box covers
-        void binRange
-        (
-            const boundBox& box,
-            labelVector& lo,
-            labelVector& hi
-        ) const;
+        //- The box relative to the origin, containing it
+        floatBox toFloat(const boundBox& box) const;
+
+        //- Bin index in direction d of a coordinate relative to the origin
+        label binIndex(const direction d, const scalar x) const
+        {
+            // Clamped before truncation (the floor, once not negative)
+            return label(min(max(x*invBinSize_, scalar(0)), nBins_[d] - 1));
+        }
 
         //- Call op(bin) for every bin the box covers
         template<class BinOp>
-        void forAllBins(const boundBox& box, const BinOp& op) const;
+        void forAllBins(const floatBox& box, const BinOp& op) const;
 
-        //- Bin of a point
-        label binOf(const point& p) const;
+        //- Start again with no items and one bin
+        void clear(const label nItems);
 
         label index(const label i, const label j, const label k) const
         {
@@ -116,14 +141,11 @@ public:
             return boxes_.size();
         }
 
-        //- Start again with the given boxes as items 0, 1, ...; takes their
-        //  storage in exchange for its own (boxes is then undefined)
-        void reset(DynamicList<boundBox>& boxes);
-
-        //- Give the items' boxes' storage to storage (emptied, its own
-        //  freed), for the boxes of the next reset, which must come before
-        //  any other use
-        void release(DynamicList<boundBox>& storage);
+        //- Start again with nItems items 0, 1, ..., whose boxes boxOf(p)
+        //  gives (asked twice each: the grid keeps no copy in full
+        //  precision)
+        template<class BoxOf>
+        void reset(const label nItems, const BoxOf& boxOf);
 
         //- Add an item with this box, in place of an item added before
         //  (none if replaced < 0); returns its index

@@ -9,10 +9,14 @@ License
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 template<class BinOp>
-void Foam::sweptBoxGrid::forAllBins(const boundBox& box, const BinOp& op) const
+void Foam::sweptBoxGrid::forAllBins(const floatBox& box, const BinOp& op) const
 {
     labelVector lo, hi;
-    binRange(box, lo, hi);
+    for (direction d = 0; d < 3; ++d)
+    {
+        lo[d] = binIndex(d, box.lo[d]);
+        hi[d] = binIndex(d, box.hi[d]);
+    }
     for (label k = lo.z(); k <= hi.z(); ++k)
     {
         for (label j = lo.y(); j <= hi.y(); ++j)
@@ -28,6 +32,97 @@ void Foam::sweptBoxGrid::forAllBins(const boundBox& box, const BinOp& op) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+template<class BoxOf>
+void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
+{
+    clear(nGiven);
+    if (!nGiven)
+    {
+        return;
+    }
+
+    boundBox all(boxOf(0));
+    scalar sumSide = 0;
+    for (label p = 0; p < nGiven; ++p)
+    {
+        const boundBox bb(boxOf(p));
+        all.add(bb);
+        sumSide += cmptMax(bb.span());
+    }
+
+    origin_ = all.min();
+    scalar binSize = max(2*sumSide/nGiven, VSMALL);
+
+    // Bins in each direction for a bin size, one in directions of no extent
+    const scalar maxBins = scalar(nGiven) + 8;
+    const vector span(all.span());
+    auto binsFor = [&span, maxBins](const scalar h)
+    {
+        labelVector n;
+        for (direction d = 0; d < 3; ++d)
+        {
+            n[d] = label(min(max(std::ceil(span[d]/h), scalar(1)), maxBins));
+        }
+        return n;
+    };
+
+    // Grow the bins until there are at most as many as boxes (more, in a
+    // dilute scene, cost cache misses and find no more pairs), scaling by the
+    // excess in the directions that have more than one bin
+    for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
+    {
+        const scalar n =
+            scalar(nBins_.x())*scalar(nBins_.y())*scalar(nBins_.z());
+        if (n <= maxBins)
+        {
+            break;
+        }
+        label dims = 0;
+        for (direction d = 0; d < 3; ++d)
+        {
+            dims += (nBins_[d] > 1);
+        }
+        binSize *= 1.01*std::pow(n/maxBins, 1.0/max(dims, label(1)));
+    }
+
+    invBinSize_ = 1/binSize;
+    const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
+
+    // Counting sort of the items into the bins they cover: counts, their
+    // running sums (where each bin ends), then each item in front of its
+    // bins' ends, which leaves them at their starts
+    binStart_.clear();
+    binStart_.setSize(nBins + 1, label(0));
+    for (label p = 0; p < nGiven; ++p)
+    {
+        boxes_.append(toFloat(boxOf(p)));
+        forAllBins(boxes_[p], [this](const label b) { ++binStart_[b]; });
+    }
+    for (label b = 1; b <= nBins; ++b)
+    {
+        binStart_[b] += binStart_[b - 1];
+    }
+
+    clearWithRoom(binItems_, binStart_[nBins]);
+    clearWithRoom(binBoxes_, binStart_[nBins]);
+    binItems_.setSize(binStart_[nBins]);
+    binBoxes_.setSize(binStart_[nBins]);
+    forAll(boxes_, p)
+    {
+        forAllBins
+        (
+            boxes_[p],
+            [&](const label b)
+            {
+                const label u = --binStart_[b];
+                binItems_[u] = p;
+                binBoxes_[u] = boxes_[p];
+            }
+        );
+    }
+}
+
+
 template<class PairOp>
 void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
 {
@@ -39,11 +134,11 @@ void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
 
         for (label u = binStart_[b]; u < end; ++u)
         {
-            const boundBox& bp = binBoxes_[u];
+            const floatBox& bp = binBoxes_[u];
 
             for (label v = u + 1; v < end; ++v)
             {
-                const boundBox& bq = binBoxes_[v];
+                const floatBox& bq = binBoxes_[v];
 
                 if (!bp.overlaps(bq))
                 {
@@ -55,7 +150,13 @@ void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
 
                 // A pair sharing several bins is reported from one: the bin
                 // of the lower corner of the boxes' intersection
-                if (binOf(max(bp.min(), bq.min())) != b)
+                const label corner = index
+                (
+                    binIndex(0, max(bp.lo[0], bq.lo[0])),
+                    binIndex(1, max(bp.lo[1], bq.lo[1])),
+                    binIndex(2, max(bp.lo[2], bq.lo[2]))
+                );
+                if (corner != b)
                 {
                     continue;
                 }
