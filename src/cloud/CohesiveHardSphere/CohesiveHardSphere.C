@@ -472,22 +472,51 @@ void Foam::CohesiveHardSphere<CloudType>::localWalls
         };
     }
 
+    // InteractionLists' range counts two spheres' reaches (contact and
+    // both paths): a wall is touched by one sphere, within half of it
+    const scalar reach = 0.5*range_;
+    List<boundBox> wallBb(walls.size());
+    forAll(walls, w)
+    {
+        wallBb[w] = boundBox(walls[w].points, false);
+    }
+
+    const polyMesh& mesh = this->owner().mesh();
     const labelListList& dwfil = il_->dwfil();
     const labelListList& rwfilInverse = il_->rwfilInverse();
     cellWalls.setSize(dwfil.size());
     forAll(dwfil, celli)
     {
+        boundBox cellBb;
+        for (const label facei : mesh.cells()[celli])
+        {
+            for (const label pointi : mesh.faces()[facei])
+            {
+                cellBb.add(mesh.points()[pointi]);
+            }
+        }
+        cellBb.min() -= vector::uniform(reach);
+        cellBb.max() += vector::uniform(reach);
+
         labelList& cw = cellWalls[celli];
         cw.setSize(dwfil[celli].size() + rwfilInverse[celli].size());
         label k = 0;
+        auto keep = [&](const label w)
+        {
+            if (wallBb[w].overlaps(cellBb))
+            {
+                cw[k++] = w;
+            }
+        };
         for (const label facei : dwfil[celli])
         {
-            cw[k++] = wallOfFace_[facei];
+            keep(wallOfFace_[facei]);
         }
         for (const label i : rwfilInverse[celli])
         {
-            cw[k++] = nMesh + i;
+            keep(nMesh + i);
         }
+        cw.setSize(k);
     }
 }
 

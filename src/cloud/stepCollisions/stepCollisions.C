@@ -33,24 +33,6 @@ Foam::stepCollisions::stepCollisions
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
 
-Foam::scalar Foam::stepCollisions::wallContactTime
-(
-    const scalar h,
-    const scalar un,
-    const scalar r
-)
-{
-    if (!(un > 0))
-    {
-        return -1;
-    }
-
-    const scalar gap = -(h + r);
-
-    return gap <= 0 ? 0 : gap/un;
-}
-
-
 bool Foam::stepCollisions::withinFace
 (
     const point& p,

@@ -454,13 +454,24 @@ public:
         //- Time at which a sphere of radius r whose centre is at signed
         //  height h over a wall plane (negative inside the domain) and moves
         //  at un along the outward normal touches it; 0 if it overlaps and
-        //  approaches, -1 if never.
+        //  approaches, -1 if never. Inline: it is the test of every wall
+        //  face near a sphere.
         static scalar wallContactTime
         (
             const scalar h,
             const scalar un,
             const scalar r
-        );
+        )
+        {
+            if (!(un > 0))
+            {
+                return -1;
+            }
+
+            const scalar gap = -(h + r);
+
+            return gap <= 0 ? 0 : gap/un;
+        }
 
         //- Whether point p of a face's plane lies within the face, widened
         //  by tol
