@@ -154,7 +154,7 @@ def run_app(sc, candidates=False):
         "deltaT %r;" % sc["deltaT"],
         foamfile.foam_dict({"cohesiveHardSphereCoeffs": sc["coeffs"]}),
         foamfile.foam_list("spheres", spheres),
-        foamfile.foam_list("images", images(sc)),
+        foamfile.foam_list("images", sc.get("images") or images(sc)),
         foamfile.foam_list("walls", [polygon(w) for w in sc["walls"]]),
     ]) + "\n"
     out = cc.run_text(text, app=APP, options=["-candidates"] if candidates else [])
@@ -375,6 +375,34 @@ def test_wall_face_widened_by_the_radius():
         assert [(ev["event"], ev["a"]) for ev in events] == [("wall", 0)]
         assert events[0]["time"] == pytest.approx((3 * D - r) / v, rel=1e-12)
         np.testing.assert_allclose([s["U"][0] for s in final], [-v, v], rtol=1e-12)
+    assert_same_step(sc, app, reference)
+
+
+def test_agglomerate_met_through_its_second_parent_across_the_boundary():
+    """An agglomerate lives in its first parent's frame; a sphere that finds
+    the grid item of its second parent, across the periodic boundary, must
+    see it shifted by where that parent was met. Sphere p meets q's image
+    and they agglomerate near x = L in p's frame; then k, knocked by m
+    towards q's old place, meets the agglomerate at x = 0. Only q's item
+    reaches k's new path (p and k are given no images: in the cloud they
+    would be, and would find it too), so a wrong shift loses the contact."""
+    L, v, T = 10 * D, 0.02, 7.5e-5
+    e = materials.PAPER_COEFFS["e"]
+    t2 = 5.5e-5                        # m meets k, after p and q agglomerate
+    w = 0.4 / ((1 + e) / 2)            # k leaves at 0.4 m/s, 0.8 D by the end
+    xs = [(L - 0.7 * D, 5 * D), (0.4 * D, 5 * D), (1.6 * D, 5 * D),
+          (2.6 * D + w * t2, 5 * D), (5 * D, 9 * D)]
+    Us = [v, 0, 0, -w, w - v]         # the last, far away, keeps the mean at rest
+    sc = dict(coeffs=coefficients(), deltaT=T,
+              spheres=[dict(d=D, rho=RHO, x=np.array([x, y, 0.0]),
+                            U=np.array([u, 0.0, 0.0]), omega=np.zeros(3), key=(0, k))
+                       for k, ((x, y), u) in enumerate(zip(xs, Us))],
+              box=np.array([L, 10 * D, D]), periodic=(True, False, False), walls=[],
+              images=[dict(index="1", shift=np.array([L, 0, 0]))])
+    reference, app = run_reference(sc), run_app(sc)
+    for events in (reference.events, app["events"]):
+        assert [(ev["outcome"], {ev["a"], ev["b"]}) for ev in events] == \
+            [("agglomerate", {0, 1}), ("bounce", {2, 3}), ("bounce", {2, 5})], events
     assert_same_step(sc, app, reference)
 
 

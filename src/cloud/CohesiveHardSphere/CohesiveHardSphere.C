@@ -1699,23 +1699,13 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 template<class CloudType>
 void Foam::CohesiveHardSphere<CloudType>::updateInteractionLists
 (
+    scalar rMax,
+    scalar UMax,
     const scalar dt
 )
 {
     // Reach within the step: contact plus both particles' paths, doubled
-    // for paths changed by collisions; the same on every processor. From
-    // the parcels (a non-finite velocity is left to gather() to report)
-    scalar rMax = 0;
-    scalar UMax = 0;
-    for (const parcelType& p : this->owner())
-    {
-        rMax = max(rMax, 0.5*p.d());
-        const scalar magU = mag(p.U());
-        if (std::isfinite(magU))
-        {
-            UMax = max(UMax, magU);
-        }
-    }
+    // for paths changed by collisions; the same on every processor
     reduce(rMax, maxOp<scalar>());
     reduce(UMax, maxOp<scalar>());
     const scalar range = 2*rMax + 4*UMax*dt;
@@ -1737,14 +1727,29 @@ Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
     addProfiling(gather, "cohesiveHardSphere::gather");
 
     undoInjectionMove(dt);
+    CloudType& cloud = this->owner();
 
-    // Before the spheres are gathered: InteractionLists' build holds
-    // octrees of every cell for a while, and should meet no step lists
-    updateInteractionLists(dt);
+    // The first lists before the spheres are gathered: InteractionLists'
+    // build holds octrees of every cell for a while (a non-finite velocity
+    // is left to gather() to report)
+    if (!il_.valid())
+    {
+        scalar rMax = 0;
+        scalar UMax = 0;
+        for (const parcelType& p : cloud)
+        {
+            rMax = max(rMax, 0.5*p.d());
+            const scalar magU = mag(p.U());
+            if (std::isfinite(magU))
+            {
+                UMax = max(UMax, magU);
+            }
+        }
+        updateInteractionLists(rMax, UMax, dt);
+    }
 
     // The books before the step, from the spheres gathered (each parcel is
     // one particle of the parcel's mass)
-    CloudType& cloud = this->owner();
     const label nParcels = returnReduce(cloud.size(), sumOp<label>());
     gather(Pstream::master() ? nParcels : cloud.size());
     const books before
@@ -1774,6 +1779,15 @@ bool Foam::CohesiveHardSphere<CloudType>::referPhase
 )
 {
     addProfiling(refer, "cohesiveHardSphere::refer");
+
+    scalar rMax = 0;
+    scalar UMax = 0;
+    for (const sphere& s : input_.spheres)
+    {
+        rMax = max(rMax, s.r);
+        UMax = max(UMax, mag(s.U));
+    }
+    updateInteractionLists(rMax, UMax, dt);
 
     if (!il_.valid())
     {

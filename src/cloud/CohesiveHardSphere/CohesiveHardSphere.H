@@ -374,9 +374,9 @@ private:
         //- Build il_ for at least this range, and the wall lists from it
         void buildInteractionLists(const scalar range);
 
-        //- (Re)build il_ if the step's reach (from the parcels) exceeds its
-        //  range
-        void updateInteractionLists(const scalar dt);
+        //- (Re)build il_ if the step's reach exceeds its range, from the
+        //  largest radius and speed on this processor
+        void updateInteractionLists(scalar rMax, scalar UMax, const scalar dt);
 
         //- The wall faces in range of this processor's cells: its own and
         //  those InteractionLists refers (beyond cyclic and processor
@@ -462,12 +462,13 @@ private:
     // Phases of a step, in the order collide() runs them; each is the
     // profiling trigger cohesiveHardSphere::<phase>
 
-        //- Gather: parcels injected in the step moved back, the
-        //  interaction lists (re)built for the step's reach, the spheres
-        //  gathered, the books before the step
+        //- Gather: parcels injected in the step moved back, the first
+        //  interaction lists built, the spheres gathered, the books before
+        //  the step
         books gatherPhase(const scalar dt);
 
-        //- Refer: the periodic images (decomposed: the referred particles and
+        //- Refer: the interaction lists rebuilt if the step's reach grew,
+        //  the periodic images (decomposed: the referred particles and
         //  every processor's spheres on the master); false when there is
         //  no particle on any processor (nParcels: all processors')
         bool referPhase(const scalar dt, const label nParcels);

@@ -8,12 +8,16 @@ License
 
 #include "sweptBoxGrid.H"
 
+#include <cfloat>
+#include <cmath>
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::sweptBoxGrid::sweptBoxGrid()
 :
     boxes_(),
     origin_(Zero),
+    binLow_(Zero),
     invBinSize_(1),
     nBins_(1, 1, 1),
     binStart_(),
@@ -35,22 +39,16 @@ Foam::sweptBoxGrid::floatBox Foam::sweptBoxGrid::toFloat
 ) const
 {
     // The subtraction is monotonic, so containment survives it; the
-    // conversion is then rounded outward
+    // conversion is then rounded outward, by more than its rounding error
+    // (half a float's epsilon relative, or the least float)
+    const scalar pad = std::ldexp(1.0, -22);
     floatBox f;
     for (direction d = 0; d < 3; ++d)
     {
         const scalar lo = box.min()[d] - origin_[d];
         const scalar hi = box.max()[d] - origin_[d];
-        f.lo[d] = float(lo);
-        f.hi[d] = float(hi);
-        if (scalar(f.lo[d]) > lo)
-        {
-            f.lo[d] = std::nextafter(f.lo[d], -HUGE_VALF);
-        }
-        if (scalar(f.hi[d]) < hi)
-        {
-            f.hi[d] = std::nextafter(f.hi[d], HUGE_VALF);
-        }
+        f.lo[d] = float(lo - (mag(lo)*pad + FLT_MIN));
+        f.hi[d] = float(hi + (mag(hi)*pad + FLT_MIN));
     }
     return f;
 }
@@ -63,6 +61,7 @@ void Foam::sweptBoxGrid::clear(const label nItems)
     stamp_.setSize(nItems, label(-1));
     added_.clear();
     origin_ = Zero;
+    binLow_ = Zero;
     invBinSize_ = 1;
     nBins_ = labelVector(1, 1, 1);
     binItems_.clear();

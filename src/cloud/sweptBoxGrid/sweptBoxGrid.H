@@ -75,7 +75,11 @@ class sweptBoxGrid
         //- Box of each item: those given, then those added
         DynamicList<floatBox> boxes_;
 
+        //- Origin of the items' coordinates: the first given box's corner
         point origin_;
+
+        //- Lowest corner of the bins, relative to the origin
+        vector binLow_;
 
         //- Inverse of the bins' side
         scalar invBinSize_;
@@ -109,7 +113,10 @@ class sweptBoxGrid
         label binIndex(const direction d, const scalar x) const
         {
             // Clamped before truncation (the floor, once not negative)
-            return label(min(max(x*invBinSize_, scalar(0)), nBins_[d] - 1));
+            return label
+            (
+                min(max((x - binLow_[d])*invBinSize_, scalar(0)), nBins_[d] - 1)
+            );
         }
 
         //- Call op(bin) for every bin the box covers
@@ -142,8 +149,7 @@ public:
         }
 
         //- Start again with nItems items 0, 1, ..., whose boxes boxOf(p)
-        //  gives (asked twice each: the grid keeps no copy in full
-        //  precision)
+        //  gives (asked once each, in order)
         template<class BoxOf>
         void reset(const label nItems, const BoxOf& boxOf);
 

@@ -41,16 +41,20 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
         return;
     }
 
-    boundBox all(boxOf(0));
+    // One pass: each box kept, relative to the first's corner
+    const boundBox first(boxOf(0));
+    origin_ = first.min();
+    boundBox all(first);
     scalar sumSide = 0;
     for (label p = 0; p < nGiven; ++p)
     {
-        const boundBox bb(boxOf(p));
+        const boundBox bb(p ? boxOf(p) : first);
         all.add(bb);
         sumSide += cmptMax(bb.span());
+        boxes_.append(toFloat(bb));
     }
+    binLow_ = all.min() - origin_;
 
-    origin_ = all.min();
     scalar binSize = max(2*sumSide/nGiven, VSMALL);
 
     // Bins in each direction for a bin size, one in directions of no extent
@@ -93,10 +97,9 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     // bins' ends, which leaves them at their starts
     binStart_.clear();
     binStart_.setSize(nBins + 1, label(0));
-    for (label p = 0; p < nGiven; ++p)
+    for (const floatBox& f : boxes_)
     {
-        boxes_.append(toFloat(boxOf(p)));
-        forAllBins(boxes_[p], [this](const label b) { ++binStart_[b]; });
+        forAllBins(f, [this](const label b) { ++binStart_[b]; });
     }
     for (label b = 1; b <= nBins; ++b)
     {
