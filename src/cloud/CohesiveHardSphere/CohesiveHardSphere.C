@@ -596,6 +596,14 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         }
     }
 
+    // The old lists and the scheduler's storage first: the build's octrees
+    // would meet them at the peak (the storage is allocated again in the
+    // step)
+    il_.clear();
+    if (step_.valid())
+    {
+        step_->clearStorage();
+    }
     il_.reset
     (
         new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())

@@ -803,4 +803,34 @@ Foam::stepCollisions::sphere Foam::stepCollisions::final(const label i) const
 }
 
 
+void Foam::stepCollisions::clearStorage()
+{
+    for (DynamicList<scalar>* l : {&tLast_, &lastTime_, &lastWallTime_, &fixedTime_})
+    {
+        l->clearStorage();
+    }
+    for
+    (
+        DynamicList<label>* l
+      : {
+            &version_, &nCollided_, &successor_, &host_, &lastPartner_,
+            &lastWall_, &fixedPatch_, &pathItem_
+        }
+    )
+    {
+        l->clearStorage();
+    }
+    spheres_.clearStorage();
+    key_.clearStorage();
+    parents_.clearStorage();
+    parentShift_.clearStorage();
+    fixed_.clearStorage();
+    deposited_.clearStorage();
+    items_.clearStorage();
+    imageShifts_.clear();
+    grid_.clearStorage();
+    decltype(queue_)().swap(queue_);
+}
+
+
 // ************************************************************************* //

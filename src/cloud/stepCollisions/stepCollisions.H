@@ -504,6 +504,10 @@ public:
             DynamicList<labelPair>& keys
         );
 
+        //- Free the storage kept between steps (the next run() allocates
+        //  it again); the step's results are then gone
+        void clearStorage();
+
         //- Log the following steps in log (nullptr, the default: none);
         //  each run() clears it first
         void logTo(stepLog* log)

@@ -73,6 +73,17 @@ void Foam::sweptBoxGrid::clear(const label nItems)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::sweptBoxGrid::clearStorage()
+{
+    boxes_.clearStorage();
+    stamp_.clearStorage();
+    binItems_.clearStorage();
+    binBoxes_.clearStorage();
+    binStart_.clearStorage();
+    clear(0);
+}
+
+
 Foam::label Foam::sweptBoxGrid::add
 (
     const boundBox& box,

@@ -123,7 +123,7 @@ class sweptBoxGrid
         template<class BinOp>
         void forAllBins(const floatBox& box, const BinOp& op) const;
 
-        //- Start again with no items and one bin
+        //- Start again with no items (room for nItems) and one bin
         void clear(const label nItems);
 
         label index(const label i, const label j, const label k) const
@@ -152,6 +152,9 @@ public:
         //  gives (asked once each, in order)
         template<class BoxOf>
         void reset(const label nItems, const BoxOf& boxOf);
+
+        //- Free the storage kept between resets: no items, one bin
+        void clearStorage();
 
         //- Add an item with this box, in place of an item added before
         //  (none if replaced < 0); returns its index
