@@ -686,3 +686,32 @@ def test_cloud_deposit_in_a_corner(tmp_path):
     cloud = readers.read_cloud(gas["directory"], times[-1])
     # C, left in flight, moving away from the corner
     assert cloud["n"] == 1 and cloud["U"][0, 0] > 0 and cloud["U"][0, 1] > 0
+
+
+def test_cloud_wall_met_after_a_deflection_several_cells_away(tmp_path):
+    """A sphere far from the wall (its straight path ends six cells above
+    it) is knocked towards it by another within the step and meets it
+    before the step ends: each cell's wall faces must reach as far as a
+    sphere travels in a step (here five cells' reach would lose the hit).
+    One wall collision, on the bottom, and the sphere back above it,
+    rising."""
+    v = 0.1
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    gas = hdg.make_case(str(tmp_path / "gas"), n=2, phi=4.4e-4, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=57 * D / v, end_time=57 * D / v,
+                        write_interval=1, walls=True, cells=30)
+    L, z = gas["L"], gas["positions"][0, 2]
+    assert L / 30 == pytest.approx(2 * D, rel=0.01)
+    # A along y = 11.5 D meets B at rest at (10 D, 12 D) off-centre, a
+    # tenth of the step in: it leaves downwards at a quarter of v, and meets
+    # the wall at 0.94 of the step
+    x = np.array([[D, 11.5 * D, z], [10 * D, 12 * D, z]])
+    U = np.array([[v, 0, 0], [0, 0, 0]])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    hdg.run_case(gas["directory"])
+    dat = collisions_dat(gas["directory"])
+    assert dat["collisions"] == 1
+    assert dat["wallCollisions"] == dat["bottomWallCollisions"] == 1
+    cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
+    low = np.argmin(cloud["positions"][:, 1])
+    assert cloud["U"][low, 1] > 0 and cloud["positions"][low, 1] > D / 2
