@@ -298,21 +298,23 @@ def _plot_accuracy(path, scenes):
                   "fraction": ref["fractionSE"], "size": ref["sizeErrorSE"]}[q]
             if se > 0:      # (two seeds can agree exactly)
                 ax.axhline(se, color="k", ls="--", lw=0.8,
-                           label="reference's standard error (%d seeds)" % ref["seeds"])
+                           label="reference's standard error (over its seeds)")
             ax.axvline(ref["cost"], color="k", ls=":", lw=0.8,
-                       label="reference's cost (70 GPa, resolution %g)" % resolution)
+                       label="reference's cost")
             for s in summary:
                 if s["name"].startswith("reference_res"):
                     ax.plot([s["cost"]], [max(s[q + "Error"], floor)], "kx", ms=6,
-                            label="reference, one seed, %s" % s["label"].split(" at ")[1])
+                            label="reference, one seed, at half and twice its resolution")
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("cost: CPU s per simulated s")
             ax.set_ylabel(title + " (floor %g)" % floor)
             ax.grid(True, which="both", alpha=0.3)
-        axes[1].set_title(scene, fontsize=9)
+        axes[1].set_title("%s (reference over %d seeds at resolution %g)"
+                          % (scene, ref["seeds"], resolution), fontsize=9)
     handles, labels = rows[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=7.5)
+    unique = dict(zip(labels, handles))
+    fig.legend(unique.values(), unique.keys(), loc="lower center", ncol=4, fontsize=7.5)
     fig.suptitle("error against cost, against pairCollision hertzDMT at 70 GPa", fontsize=10)
     fig.tight_layout(rect=(0, 0.6 / (0.6 + 4.8 * len(scenes)) + 0.04, 1, 1))
     fig.savefig(path, dpi=110)
@@ -344,9 +346,7 @@ def plot_accuracy_scenes(out, gas=None, channel=None):
             (channel, "the channel: H = 3 mm, Re 1000, %d cell long, area fraction %g, %g ms"
              % (ACC_CH_NX, ACC_CH_PHI, 1e3 * ACC_CH_T), ACC_CH_RESOLUTION)):
         if summary:
-            runs = next(s for s in summary if s["name"] == "reference")
-            scenes.append((summary, "%s (reference over %d seeds)" % (scene, runs["seeds"]),
-                           resolution))
+            scenes.append((summary, scene, resolution))
     _plot_accuracy(os.path.join(out, "accuracy.png"), scenes)
 
 
