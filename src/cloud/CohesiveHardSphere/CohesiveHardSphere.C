@@ -69,6 +69,9 @@ void Foam::CohesiveHardSphere<CloudType>::stepInput::clear
     clearWithRoom(procOf, nSpheres);
     clearWithRoom(cellOf, nSpheres);
     images.clear();
+    mass = 0;
+    rMax = 0;
+    UMax = 0;
 }
 
 
@@ -159,22 +162,28 @@ void readSpheres
     }
 }
 
-// Compensated (Kahan) sum of mass(item) over the items: the books hold to
-// 1e-12 on any number of parcels, whatever their order
-template<class Items, class Mass>
-Foam::scalar compensatedSum(const Items& items, const Mass& mass)
+// Compensated (Kahan) sum: the books hold to 1e-12 on any number of
+// parcels, whatever their order
+class compensatedSum
 {
-    Foam::scalar sum = 0;
-    Foam::scalar carry = 0;
-    for (const auto& item : items)
+    Foam::scalar sum_ = 0;
+    Foam::scalar carry_ = 0;
+
+public:
+
+    void add(const Foam::scalar x)
     {
-        const Foam::scalar y = mass(item) - carry;
-        const Foam::scalar t = sum + y;
-        carry = (t - sum) - y;
-        sum = t;
+        const Foam::scalar y = x - carry_;
+        const Foam::scalar t = sum_ + y;
+        carry_ = (t - sum_) - y;
+        sum_ = t;
     }
-    return sum;
-}
+
+    Foam::scalar value() const
+    {
+        return sum_;
+    }
+};
 
 } // End anonymous namespace
 
@@ -722,15 +731,34 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
     const scalar dt = cloud.solution().trackTime();
     const label proci = Pstream::myProcNo();
 
-    clearWithRoom(parcels_, cloud.size());
     clearWithRoom(keysBefore_, cloud.size());
     input_.clear(nSpheres);
 
+    // Walking the list's links makes each parcel's loads wait for the
+    // previous one's: the parcels the previous step had at the same places
+    // are asked of memory a few ahead (a prefetch of a parcel since freed
+    // does no harm; what is read is the list's own)
+    const label nKnown = min(parcels_.size(), cloud.size());
+    parcels_.setSize(cloud.size());
+    constexpr label ahead = 8;
+    const tetPositions::pass position(positions_);
+    compensatedSum mass;
+    label k = 0;
     for (parcelType& p : cloud)
     {
+        if (k + ahead < nKnown)
+        {
+            const char* next =
+                reinterpret_cast<const char*>(parcels_[k + ahead]);
+            for (size_t b = 0; b < sizeof(parcelType); b += 64)
+            {
+                __builtin_prefetch(next + b);
+            }
+        }
+        parcels_[k++] = &p;
         checkParcel(p);
 
-        const point x(positions_.position(p));
+        const point x(position(p));
         if (debug > 1 && x != p.position())
         {
             FatalErrorInFunction
@@ -747,24 +775,25 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
         }
         const labelPair key(p.origProc(), p.origId());
 
-        input_.spheres.append
-        (
-            sphere
-            {
-                p.mass(),
-                0.5*p.d(),
-                x - p.U()*dt,
-                p.U(),
-                p.angularMomentum()/p.momentOfInertia()
-            }
-        );
+        const sphere s
+        {
+            p.mass(),
+            0.5*p.d(),
+            x - p.U()*dt,
+            p.U(),
+            p.angularMomentum()/p.momentOfInertia()
+        };
+        mass.add(s.m);
+        input_.rMax = max(input_.rMax, s.r);
+        input_.UMax = max(input_.UMax, mag(s.U));
+        input_.spheres.append(s);
         input_.keys.append(key);
         input_.xEnd.append(x);
         input_.procOf.append(proci);
         input_.cellOf.append(p.cell());
         keysBefore_.append(key);
-        parcels_.append(&p);
     }
+    input_.mass = mass.value();
 
     if (!Pstream::parRun())
     {
@@ -1325,11 +1354,12 @@ void Foam::CohesiveHardSphere<CloudType>::checkBooks
     const label nAfter = returnReduce(cloud.size(), sumOp<label>());
     auto sum = [](const UList<scalar>& masses)
     {
-        return returnReduce
-        (
-            compensatedSum(masses, [](const scalar m) { return m; }),
-            sumOp<scalar>()
-        );
+        compensatedSum local;
+        for (const scalar m : masses)
+        {
+            local.add(m);
+        }
+        return returnReduce(local.value(), sumOp<scalar>());
     };
     const scalar massAfter =
         (massBefore - sum(removedMass_)) + sum(injectedMass_);
@@ -1763,15 +1793,7 @@ Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
     const books before
     {
         nParcels,
-        returnReduce
-        (
-            compensatedSum
-            (
-                input_.spheres,
-                [](const sphere& s) { return s.m; }
-            ),
-            sumOp<scalar>()
-        )
+        returnReduce(input_.mass, sumOp<scalar>())
     };
     scene_.begin(before.parcels, dt);
 
@@ -1788,14 +1810,7 @@ bool Foam::CohesiveHardSphere<CloudType>::referPhase
 {
     addProfiling(refer, "cohesiveHardSphere::refer");
 
-    scalar rMax = 0;
-    scalar UMax = 0;
-    for (const sphere& s : input_.spheres)
-    {
-        rMax = max(rMax, s.r);
-        UMax = max(UMax, mag(s.U));
-    }
-    updateInteractionLists(rMax, UMax, dt);
+    updateInteractionLists(input_.rMax, input_.UMax, dt);
 
     if (!il_.valid())
     {

@@ -182,6 +182,12 @@ private:
             //- Periodic images
             DynamicList<stepCollisions::image> images;
 
+            //- Of this processor's spheres, found as they are gathered:
+            //  their mass, largest radius and largest speed
+            scalar mass;
+            scalar rMax;
+            scalar UMax;
+
             //- Index of the first sphere of each processor, and the total
             labelList offsets;
 
@@ -289,7 +295,8 @@ private:
         List<labelListList> stepCellWalls_;
 
         //- This processor's particles of the step, in the cloud's order,
-        //  and their keys
+        //  and their keys (after the step, the parcels are only the next
+        //  gather's guess of where to prefetch: some may be gone)
         DynamicList<parcelType*> parcels_;
         DynamicList<labelPair> keysBefore_;
 

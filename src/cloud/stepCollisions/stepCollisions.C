@@ -26,6 +26,8 @@ Foam::stepCollisions::stepCollisions
     deltaT_(0),
     nStart_(0),
     gridU_(Zero),
+    lastMeanU_(Zero),
+    stepped_(false),
     nFixedStart_(0),
     log_(nullptr)
 {}
@@ -71,22 +73,6 @@ void Foam::stepCollisions::resolve(label& i, vector& shift) const
         }
         i = successor_[i];
     }
-}
-
-
-Foam::boundBox Foam::stepCollisions::pathBox
-(
-    const label i,
-    const scalar t
-) const
-{
-    // In the frame moving at gridU_: contact is frame-independent, and
-    // spheres that move together sweep short boxes there
-    const point x0(positionAt(i, t) - gridU_*t);
-    const point x1(positionAt(i, deltaT_) - gridU_*deltaT_);
-    const scalar r = spheres_[i].r;
-    const vector rr(r, r, r);
-    return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
 }
 
 
@@ -645,13 +631,21 @@ void Foam::stepCollisions::run
     fixedTime_.clear();
     nFixedStart_ = deposits.size();
 
-    // The grid's frame: the spheres' mean velocity
-    gridU_ = Zero;
-    for (const sphere& s : spheres_)
+    // The grid's frame: the mean velocity of the last step's spheres,
+    // summed as their boxes were made (these spheres' at the first step).
+    // Any frame finds every contact; a mean of a flow that changes little
+    // from step to step keeps the boxes short without a pass of its own
+    if (!stepped_)
     {
-        gridU_ += s.U;
+        lastMeanU_ = Zero;
+        for (const sphere& s : spheres_)
+        {
+            lastMeanU_ += s.U;
+        }
+        lastMeanU_ /= max(n, label(1));
+        stepped_ = true;
     }
-    gridU_ /= max(n, label(1));
+    gridU_ = lastMeanU_;
 
     // The grid's items: the given spheres, their images, the deposits
     clearWithRoom(items_, images.size() + fixed_.size());
@@ -665,20 +659,26 @@ void Foam::stepCollisions::run
     {
         items_.append(image{-1 - d, Zero});
     }
+    vector sumU(Zero);
     grid_.reset
     (
         n + items_.size(),
-        [this](const label p)
+        [this, &sumU](const label p)
         {
             const image im(item(p));
             if (im.index < 0)
             {
                 return fixedBox(-1 - im.index, 0);
             }
+            if (p < nStart_)
+            {
+                sumU += spheres_[p].U;
+            }
             const boundBox bb(pathBox(im.index, 0));
             return boundBox(bb.min() + im.shift, bb.max() + im.shift);
         }
     );
+    lastMeanU_ = sumU/max(n, label(1));
 
     // Pairs of a sphere with a sphere or an image (items after the given
     // spheres); a pair of two images repeats a pair with one of them

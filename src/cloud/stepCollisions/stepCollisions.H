@@ -255,6 +255,11 @@ private:
         //- Velocity of the frame in which the grid holds the swept boxes
         vector gridU_;
 
+        //- The mean velocity of the last step's spheres (its frame), and
+        //  whether there was a step
+        vector lastMeanU_;
+        bool stepped_;
+
         //- States; position x at time tLast_
         DynamicList<sphere> spheres_;
         DynamicList<scalar> tLast_;
@@ -340,7 +345,16 @@ private:
 
         //- Box that sphere i sweeps from time t to the end of the step, in
         //  the grid's frame
-        boundBox pathBox(const label i, const scalar t) const;
+        boundBox pathBox(const label i, const scalar t) const
+        {
+            // In the frame moving at gridU_: contact is frame-independent,
+            // and spheres that move together sweep short boxes there
+            const point x0(positionAt(i, t) - gridU_*t);
+            const point x1(positionAt(i, deltaT_) - gridU_*deltaT_);
+            const scalar r = spheres_[i].r;
+            const vector rr(r, r, r);
+            return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+        }
 
         //- Box of deposit d from time t to the end of the step, in the
         //  grid's frame

@@ -8,7 +8,6 @@ License
 
 #include "sweptBoxGrid.H"
 
-#include <cfloat>
 #include <cmath>
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -21,8 +20,7 @@ Foam::sweptBoxGrid::sweptBoxGrid()
     invBinSize_(1),
     nBins_(1, 1, 1),
     binStart_(),
-    binItems_(),
-    binBoxes_(),
+    binned_(),
     added_(),
     stamp_(),
     query_(0)
@@ -32,27 +30,6 @@ Foam::sweptBoxGrid::sweptBoxGrid()
 
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
-Foam::sweptBoxGrid::floatBox Foam::sweptBoxGrid::toFloat
-(
-    const boundBox& box
-) const
-{
-    // The subtraction is monotonic, so containment survives it; the
-    // conversion is then rounded outward, by more than its rounding error
-    // (half a float's epsilon relative, or the least float)
-    const scalar pad = std::ldexp(1.0, -22);
-    floatBox f;
-    for (direction d = 0; d < 3; ++d)
-    {
-        const scalar lo = box.min()[d] - origin_[d];
-        const scalar hi = box.max()[d] - origin_[d];
-        f.lo[d] = float(lo - (mag(lo)*pad + FLT_MIN));
-        f.hi[d] = float(hi + (mag(hi)*pad + FLT_MIN));
-    }
-    return f;
-}
-
 
 void Foam::sweptBoxGrid::clear(const label nItems)
 {
@@ -64,8 +41,7 @@ void Foam::sweptBoxGrid::clear(const label nItems)
     binLow_ = Zero;
     invBinSize_ = 1;
     nBins_ = labelVector(1, 1, 1);
-    binItems_.clear();
-    binBoxes_.clear();
+    binned_.clear();
     binStart_.clear();
     binStart_.setSize(2, label(0));
 }
@@ -77,8 +53,7 @@ void Foam::sweptBoxGrid::clearStorage()
 {
     boxes_.clearStorage();
     stamp_.clearStorage();
-    binItems_.clearStorage();
-    binBoxes_.clearStorage();
+    binned_.clearStorage();
     binStart_.clearStorage();
     clear(0);
 }
@@ -144,7 +119,7 @@ void Foam::sweptBoxGrid::overlapping
         {
             for (label u = binStart_[b]; u < binStart_[b + 1]; ++u)
             {
-                meet(binItems_[u]);
+                meet(binned_[u].item);
             }
             const auto iter = added_.cfind(b);
             if (iter.found())

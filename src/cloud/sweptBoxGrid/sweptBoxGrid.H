@@ -41,6 +41,8 @@ SourceFiles
 #include "Map.H"
 #include "clearWithRoom.H"
 
+#include <cfloat>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -70,6 +72,14 @@ class sweptBoxGrid
         };
 
 
+        //- An item in a bin
+        struct binnedItem
+        {
+            floatBox box;
+            label item;
+        };
+
+
     // Private data
 
         //- Box of each item: those given, then those added
@@ -87,14 +97,12 @@ class sweptBoxGrid
         //- Bins in each direction
         labelVector nBins_;
 
-        //- Items given, bin by bin: binItems_[binStart_[b] .. binStart_[b+1])
-        //  (kept between resets, as every list here, for their storage)
+        //- Items given, bin by bin, each with its box (one stream of
+        //  memory for the counting sort to write and the pair search to
+        //  read in order): binned_[binStart_[b] .. binStart_[b+1]) (kept
+        //  between resets, as every list here, for their storage)
         DynamicList<label> binStart_;
-        DynamicList<label> binItems_;
-
-        //- Their boxes, bin by bin, for a pair search that reads memory in
-        //  order
-        DynamicList<floatBox> binBoxes_;
+        DynamicList<binnedItem> binned_;
 
         //- Items added, by bin
         Map<DynamicList<label>> added_;
@@ -107,7 +115,23 @@ class sweptBoxGrid
     // Private Member Functions
 
         //- The box relative to the origin, containing it
-        floatBox toFloat(const boundBox& box) const;
+        floatBox toFloat(const boundBox& box) const
+        {
+            // The subtraction is monotonic, so containment survives it; the
+            // conversion is then rounded outward, by more than its rounding
+            // error (half a float's epsilon relative (2^-24), or the least
+            // float)
+            const scalar pad = 1.0/4194304;     // 2^-22
+            floatBox f;
+            for (direction d = 0; d < 3; ++d)
+            {
+                const scalar lo = box.min()[d] - origin_[d];
+                const scalar hi = box.max()[d] - origin_[d];
+                f.lo[d] = float(lo - (mag(lo)*pad + FLT_MIN));
+                f.hi[d] = float(hi + (mag(hi)*pad + FLT_MIN));
+            }
+            return f;
+        }
 
         //- Bin index in direction d of a coordinate relative to the origin
         label binIndex(const direction d, const scalar x) const

@@ -106,10 +106,8 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
         binStart_[b] += binStart_[b - 1];
     }
 
-    clearWithRoom(binItems_, binStart_[nBins]);
-    clearWithRoom(binBoxes_, binStart_[nBins]);
-    binItems_.setSize(binStart_[nBins]);
-    binBoxes_.setSize(binStart_[nBins]);
+    clearWithRoom(binned_, binStart_[nBins]);
+    binned_.setSize(binStart_[nBins]);
     forAll(boxes_, p)
     {
         forAllBins
@@ -117,9 +115,7 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
             boxes_[p],
             [&](const label b)
             {
-                const label u = --binStart_[b];
-                binItems_[u] = p;
-                binBoxes_[u] = boxes_[p];
+                binned_[--binStart_[b]] = binnedItem{boxes_[p], p};
             }
         );
     }
@@ -137,19 +133,19 @@ void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
 
         for (label u = binStart_[b]; u < end; ++u)
         {
-            const floatBox& bp = binBoxes_[u];
+            const floatBox& bp = binned_[u].box;
 
             for (label v = u + 1; v < end; ++v)
             {
-                const floatBox& bq = binBoxes_[v];
+                const floatBox& bq = binned_[v].box;
 
                 if (!bp.overlaps(bq))
                 {
                     continue;
                 }
 
-                const label p = binItems_[u];
-                const label q = binItems_[v];
+                const label p = binned_[u].item;
+                const label q = binned_[v].item;
 
                 // A pair sharing several bins is reported from one: the bin
                 // of the lower corner of the boxes' intersection

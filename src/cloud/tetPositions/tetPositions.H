@@ -58,36 +58,60 @@ public:
 
     // Member Functions
 
-        //- Position of particle p
-        point position(const particle& p) const
+        //- Positions of particles in a pass over many: the mesh's lists
+        //  asked for once (valid while the mesh stays as it is)
+        class pass
         {
-            if (mesh_.moving() || mesh_.topoChanging())
+            const tetPositions& tp_;
+            const bool static_;
+            const labelList& owner_;
+            const pointField& points_;
+            const vectorField& centres_;
+
+        public:
+
+            explicit pass(const tetPositions& tp)
+            :
+                tp_(tp),
+                static_(!tp.mesh_.moving() && !tp.mesh_.topoChanging()),
+                owner_(tp.mesh_.faceOwner()),
+                points_(tp.mesh_.points()),
+                centres_(tp.mesh_.cellCentres())
+            {}
+
+            //- Position of particle p
+            point operator()(const particle& p) const
             {
-                return p.position();
+                if (!static_)
+                {
+                    return p.position();
+                }
+
+                const label* pts =
+                    &tp_.facePoints_[tp_.faceStart_[p.tetFace()]];
+                const label t = p.tetPt();
+                const bool owned = owner_[p.tetFace()] == p.cell();
+
+                // The tet's vertices as particle::stationaryTetGeometry has
+                // them
+                const point& centre = centres_[p.cell()];
+                const point& base = points_[pts[0]];
+                const point& vertex1 = points_[pts[owned ? t : t + 1]];
+                const point& vertex2 = points_[pts[owned ? t + 1 : t]];
+                const barycentric& c = p.coordinates();
+
+                // barycentricTensor & barycentric, term by term in its order
+                return point
+                (
+                    centre.x()*c.a() + base.x()*c.b()
+                  + vertex1.x()*c.c() + vertex2.x()*c.d(),
+                    centre.y()*c.a() + base.y()*c.b()
+                  + vertex1.y()*c.c() + vertex2.y()*c.d(),
+                    centre.z()*c.a() + base.z()*c.b()
+                  + vertex1.z()*c.c() + vertex2.z()*c.d()
+                );
             }
-
-            const label* pts = &facePoints_[faceStart_[p.tetFace()]];
-            const label t = p.tetPt();
-            const bool owned = mesh_.faceOwner()[p.tetFace()] == p.cell();
-
-            // The tet's vertices as particle::stationaryTetGeometry has them
-            const point& centre = mesh_.cellCentres()[p.cell()];
-            const point& base = mesh_.points()[pts[0]];
-            const point& vertex1 = mesh_.points()[pts[owned ? t : t + 1]];
-            const point& vertex2 = mesh_.points()[pts[owned ? t + 1 : t]];
-            const barycentric& c = p.coordinates();
-
-            // barycentricTensor & barycentric, term by term in its order
-            return point
-            (
-                centre.x()*c.a() + base.x()*c.b()
-              + vertex1.x()*c.c() + vertex2.x()*c.d(),
-                centre.y()*c.a() + base.y()*c.b()
-              + vertex1.y()*c.c() + vertex2.y()*c.d(),
-                centre.z()*c.a() + base.z()*c.b()
-              + vertex1.z()*c.c() + vertex2.z()*c.d()
-            );
-        }
+        };
 };
 
 
