@@ -20,7 +20,7 @@ Foam::sweptBoxGrid::sweptBoxGrid()
     invBinSize_(1),
     nBins_(1, 1, 1),
     binStart_(),
-    binned_(),
+    binItems_(),
     added_(),
     stamp_(),
     query_(0)
@@ -41,7 +41,7 @@ void Foam::sweptBoxGrid::clear(const label nItems)
     binLow_ = Zero;
     invBinSize_ = 1;
     nBins_ = labelVector(1, 1, 1);
-    binned_.clear();
+    binItems_.clear();
     binStart_.clear();
     binStart_.setSize(2, label(0));
 }
@@ -53,7 +53,7 @@ void Foam::sweptBoxGrid::clearStorage()
 {
     boxes_.clearStorage();
     stamp_.clearStorage();
-    binned_.clearStorage();
+    binItems_.clearStorage();
     binStart_.clearStorage();
     clear(0);
 }
@@ -119,7 +119,7 @@ void Foam::sweptBoxGrid::overlapping
         {
             for (label u = binStart_[b]; u < binStart_[b + 1]; ++u)
             {
-                meet(binned_[u].item);
+                meet(binItems_[u]);
             }
             const auto iter = added_.cfind(b);
             if (iter.found())

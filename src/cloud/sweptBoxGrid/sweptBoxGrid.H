@@ -72,13 +72,6 @@ class sweptBoxGrid
         };
 
 
-        //- An item in a bin
-        struct binnedItem
-        {
-            floatBox box;
-            label item;
-        };
-
 
     // Private data
 
@@ -97,12 +90,12 @@ class sweptBoxGrid
         //- Bins in each direction
         labelVector nBins_;
 
-        //- Items given, bin by bin, each with its box (one stream of
-        //  memory for the counting sort to write and the pair search to
-        //  read in order): binned_[binStart_[b] .. binStart_[b+1]) (kept
-        //  between resets, as every list here, for their storage)
+        //- Items given, bin by bin: binItems_[binStart_[b] .. binStart_[b+1])
+        //  (kept between resets, as every list here, for their storage).
+        //  Items alone: in a dilute scene most bins hold one, whose box the
+        //  pair search never reads, and the sort writes a fifth as much
         DynamicList<label> binStart_;
-        DynamicList<binnedItem> binned_;
+        DynamicList<label> binItems_;
 
         //- Items added, by bin
         Map<DynamicList<label>> added_;

@@ -106,8 +106,8 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
         binStart_[b] += binStart_[b - 1];
     }
 
-    clearWithRoom(binned_, binStart_[nBins]);
-    binned_.setSize(binStart_[nBins]);
+    clearWithRoom(binItems_, binStart_[nBins]);
+    binItems_.setSize(binStart_[nBins]);
     forAll(boxes_, p)
     {
         forAllBins
@@ -115,7 +115,7 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
             boxes_[p],
             [&](const label b)
             {
-                binned_[--binStart_[b]] = binnedItem{boxes_[p], p};
+                binItems_[--binStart_[b]] = p;
             }
         );
     }
@@ -131,21 +131,20 @@ void Foam::sweptBoxGrid::forAllOverlapping(const PairOp& pair) const
     {
         const label end = binStart_[b + 1];
 
-        for (label u = binStart_[b]; u < end; ++u)
+        for (label u = binStart_[b]; u < end - 1; ++u)
         {
-            const floatBox& bp = binned_[u].box;
+            const label p = binItems_[u];
+            const floatBox& bp = boxes_[p];
 
             for (label v = u + 1; v < end; ++v)
             {
-                const floatBox& bq = binned_[v].box;
+                const label q = binItems_[v];
+                const floatBox& bq = boxes_[q];
 
                 if (!bp.overlaps(bq))
                 {
                     continue;
                 }
-
-                const label p = binned_[u].item;
-                const label q = binned_[v].item;
 
                 // A pair sharing several bins is reported from one: the bin
                 // of the lower corner of the boxes' intersection
