@@ -30,6 +30,7 @@ class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
     const List<stepCollisions::wallFace>& walls_;
     const List<labelListList>& cellWalls_;
     const stepInput& input_;
+    mutable DynamicList<label> near_;
 
 public:
 
@@ -42,12 +43,26 @@ public:
     :
         walls_(walls),
         cellWalls_(cellWalls),
-        input_(input)
+        input_(input),
+        near_()
     {}
 
     virtual const labelUList& wallFaces(const label i) const
     {
         return cellWalls_[input_.procOf[i]][input_.cellOf[i]];
+    }
+
+    virtual const labelUList& nearWalls(const label n) const
+    {
+        clearWithRoom(near_, n/8);
+        for (label i = 0; i < n; ++i)
+        {
+            if (cellWalls_[input_.procOf[i]][input_.cellOf[i]].size())
+            {
+                near_.append(i);
+            }
+        }
+        return near_;
     }
 
     virtual const List<stepCollisions::wallFace>& walls() const

@@ -119,13 +119,14 @@ void Foam::stepCollisions::neighboursOf
         addShift(j.shift);
         if (j.index < nStart_)
         {
-            const auto iter = imageShifts_.cfind(j.index);
-            if (iter.found())
+            for
+            (
+                label k = firstImage_[j.index];
+                k >= 0;
+                k = nextImage_[k]
+            )
             {
-                for (const vector& s : *iter)
-                {
-                    addShift(j.shift + s);
-                }
+                addShift(j.shift + items_[k].shift);
             }
         }
         else
@@ -649,11 +650,15 @@ void Foam::stepCollisions::run
 
     // The grid's items: the given spheres, their images, the deposits
     clearWithRoom(items_, images.size() + fixed_.size());
-    imageShifts_.clear();
-    for (const image& im : images)
+    clearWithRoom(firstImage_, n);
+    firstImage_.setSize(n, label(-1));
+    clearWithRoom(nextImage_, images.size());
+    nextImage_.setSize(images.size());
+    items_.append(images);
+    forAllReverse(images, k)
     {
-        items_.append(im);
-        imageShifts_(im.index).append(im.shift);
+        nextImage_[k] = firstImage_[images[k].index];
+        firstImage_[images[k].index] = k;
     }
     forAll(fixed_, d)
     {
@@ -707,7 +712,7 @@ void Foam::stepCollisions::run
         }
     );
 
-    for (label i = 0; i < nStart_; ++i)
+    for (const label i : source_.nearWalls(nStart_))
     {
         for (const label w : source_.wallFaces(i))
         {
@@ -814,7 +819,7 @@ void Foam::stepCollisions::clearStorage()
         DynamicList<label>* l
       : {
             &version_, &nCollided_, &successor_, &host_, &lastPartner_,
-            &lastWall_, &fixedPatch_, &pathItem_
+            &lastWall_, &fixedPatch_, &pathItem_, &firstImage_, &nextImage_
         }
     )
     {
@@ -827,7 +832,6 @@ void Foam::stepCollisions::clearStorage()
     fixed_.clearStorage();
     deposited_.clearStorage();
     items_.clearStorage();
-    imageShifts_.clear();
     grid_.clearStorage();
     decltype(queue_)().swap(queue_);
 }

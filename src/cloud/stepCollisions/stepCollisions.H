@@ -133,6 +133,11 @@ public:
             //- Wall faces (indices into walls()) sphere i may touch
             virtual const labelUList& wallFaces(const label i) const = 0;
 
+            //- Those of the given spheres 0 .. n-1 whose wallFaces are not
+            //  empty, in order (a call each, not one a sphere, at a step's
+            //  start)
+            virtual const labelUList& nearWalls(const label n) const = 0;
+
             //- All wall faces
             virtual const List<wallFace>& walls() const = 0;
         };
@@ -307,8 +312,11 @@ private:
         //  deposits
         DynamicList<image> items_;
 
-        //- Shifts of the images of the given spheres that have images
-        Map<DynamicList<vector>> imageShifts_;
+        //- The images of each given sphere, a chain through items_ in
+        //  their order: firstImage_[i] (-1: none), then nextImage_[k] for
+        //  the image items_[k]
+        DynamicList<label> firstImage_;
+        DynamicList<label> nextImage_;
 
         //- Broad phase over the items' swept boxes
         sweptBoxGrid grid_;

@@ -79,17 +79,26 @@ class allWalls
 
     labelList all_;
 
+    mutable labelList near_;
+
 public:
 
     explicit allWalls(const List<stepCollisions::wallFace>& walls)
     :
         walls_(walls),
-        all_(identity(walls.size()))
+        all_(identity(walls.size())),
+        near_()
     {}
 
     virtual const labelUList& wallFaces(const label) const
     {
         return all_;
+    }
+
+    virtual const labelUList& nearWalls(const label n) const
+    {
+        near_ = walls_.size() ? identity(n) : labelList();
+        return near_;
     }
 
     virtual const List<stepCollisions::wallFace>& walls() const
