@@ -21,6 +21,7 @@ Foam::sweptBoxGrid::sweptBoxGrid()
     nBins_(1, 1, 1),
     binStart_(),
     binItems_(),
+    oneBin_(),
     added_(),
     stamp_(),
     query_(0)
@@ -54,6 +55,7 @@ void Foam::sweptBoxGrid::clearStorage()
     boxes_.clearStorage();
     stamp_.clearStorage();
     binItems_.clearStorage();
+    oneBin_.clearStorage();
     binStart_.clearStorage();
     clear(0);
 }

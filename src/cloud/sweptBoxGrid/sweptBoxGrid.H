@@ -97,6 +97,10 @@ class sweptBoxGrid
         DynamicList<label> binStart_;
         DynamicList<label> binItems_;
 
+        //- The bin of each given item whose box lies in one (-1 if in
+        //  more), from the sort's count for its placing
+        DynamicList<label> oneBin_;
+
         //- Items added, by bin
         Map<DynamicList<label>> added_;
 

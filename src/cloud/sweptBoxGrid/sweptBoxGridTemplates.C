@@ -97,9 +97,22 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     // bins' ends, which leaves them at their starts
     binStart_.clear();
     binStart_.setSize(nBins + 1, label(0));
+    clearWithRoom(oneBin_, nGiven);
     for (const floatBox& f : boxes_)
     {
-        forAllBins(f, [this](const label b) { ++binStart_[b]; });
+        label last = -1;
+        label nCovered = 0;
+        forAllBins
+        (
+            f,
+            [&](const label b)
+            {
+                ++binStart_[b];
+                last = b;
+                ++nCovered;
+            }
+        );
+        oneBin_.append(nCovered == 1 ? last : -1);
     }
     for (label b = 1; b <= nBins; ++b)
     {
@@ -110,6 +123,11 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     binItems_.setSize(binStart_[nBins]);
     forAll(boxes_, p)
     {
+        if (oneBin_[p] >= 0)
+        {
+            binItems_[--binStart_[oneBin_[p]]] = p;
+            continue;
+        }
         forAllBins
         (
             boxes_[p],
