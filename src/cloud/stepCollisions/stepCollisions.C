@@ -670,14 +670,19 @@ void Foam::stepCollisions::run
         n + items_.size(),
         [this, &sumU](const label p)
         {
-            const image im(item(p));
+            if (p < nStart_)
+            {
+                // pathBox(p, 0), its positions taken where the step starts
+                const sphere& s = spheres_[p];
+                sumU += s.U;
+                const point x1((s.x + s.U*deltaT_) - gridU_*deltaT_);
+                const vector rr(s.r, s.r, s.r);
+                return boundBox(min(s.x, x1) - rr, max(s.x, x1) + rr);
+            }
+            const image im(items_[p - nStart_]);
             if (im.index < 0)
             {
                 return fixedBox(-1 - im.index, 0);
-            }
-            if (p < nStart_)
-            {
-                sumU += spheres_[p].U;
             }
             const boundBox bb(pathBox(im.index, 0));
             return boundBox(bb.min() + im.shift, bb.max() + im.shift);
