@@ -755,6 +755,17 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
     // does no harm; what is read is the list's own)
     const label nKnown = min(parcels_.size(), cloud.size());
     parcels_.setSize(cloud.size());
+
+    // Sized once and written in place: an append a list and parcel would
+    // check and update each list's size
+    const label n = cloud.size();
+    input_.spheres.setSize(n);
+    input_.keys.setSize(n);
+    input_.xEnd.setSize(n);
+    input_.procOf.setSize(n, proci);
+    input_.cellOf.setSize(n);
+    keysBefore_.setSize(n);
+
     constexpr label ahead = 8;
     const tetPositions::pass position(positions_);
     compensatedSum mass;
@@ -770,7 +781,7 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
                 __builtin_prefetch(next + b);
             }
         }
-        parcels_[k++] = &p;
+        parcels_[k] = &p;
         checkParcel(p);
 
         const point x(position(p));
@@ -801,12 +812,12 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
         mass.add(s.m);
         input_.rMax = max(input_.rMax, s.r);
         input_.UMax = max(input_.UMax, mag(s.U));
-        input_.spheres.append(s);
-        input_.keys.append(key);
-        input_.xEnd.append(x);
-        input_.procOf.append(proci);
-        input_.cellOf.append(p.cell());
-        keysBefore_.append(key);
+        input_.spheres[k] = s;
+        input_.keys[k] = key;
+        input_.xEnd[k] = x;
+        input_.cellOf[k] = p.cell();
+        keysBefore_[k] = key;
+        ++k;
     }
     input_.mass = mass.value();
 
