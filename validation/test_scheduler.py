@@ -106,9 +106,11 @@ def polygon(wall):
 
 
 def scene(seed, n, box, periodic, flat=False, walls_across=None, sigma=0.03,
-          shear=0.0, drift=0.0, deltaT=1e-4, coeffs=None, dmin=0.8 * D, dmax=1.2 * D):
+          shear=0.0, drift=0.0, streams=0.0, deltaT=1e-4, coeffs=None, dmin=0.8 * D,
+          dmax=1.2 * D):
     """Random spheres with Gaussian velocities (sigma per component) plus a
-    shear U_x = shear*(y - box_y/2) + drift, and random spins."""
+    shear U_x = shear*(y - box_y/2) + drift, every other sphere's U_x less
+    and the rest's more by streams, and random spins."""
     rng = np.random.default_rng(seed)
     x, d = place(rng, n, box, periodic, flat, dmin, dmax)
     U = rng.normal(0, sigma, (n, 3))
@@ -117,6 +119,7 @@ def scene(seed, n, box, periodic, flat=False, walls_across=None, sigma=0.03,
         U[:, 2] = 0
         omega[:, :2] = 0
     U[:, 0] += shear * (x[:, 1] - box[1] / 2) + drift
+    U[:, 0] += streams * np.where(np.arange(n) % 2, 1.0, -1.0)
     keys = zip(rng.integers(0, 4, n), rng.permutation(n))
     spheres = [dict(d=d[i], rho=RHO, x=x[i], U=U[i], omega=omega[i], key=k)
                for i, k in enumerate(keys)]
@@ -267,6 +270,15 @@ SCENES = {
                       sigma=0.03, drift=1.0, deltaT=3e-4),
         dict(most_per_sphere=4, agglomerations=10, agglomerates_colliding=5,
              across_boundary=10)),
+    # two streams through each other, at 3 and -1 m/s along x (the grid's
+    # frame moves at their mean, 1 m/s, and both stream 10 d a step through
+    # it), periodic in x and y, elastic: every sphere's box away from where
+    # it starts, in the frame, across the periodic boundary
+    "counter-streaming 2-D periodic": (
+        lambda: scene(6, 40, (40 * D, 12 * D, D), (True, True, False), flat=True,
+                      sigma=0.03, drift=1.0, streams=2.0, deltaT=5e-5,
+                      coeffs=coefficients(e=1.0, f=0.0, cohesion="none")),
+        dict(most_per_sphere=3, across_boundary=5)),
     # elastic and frictionless, no cohesion: the hard-disk gas, about ten
     # collisions per sphere in the step
     "dense 2-D elastic gas": (
@@ -403,6 +415,30 @@ def test_agglomerate_met_through_its_second_parent_across_the_boundary():
     for events in (reference.events, app["events"]):
         assert [(ev["outcome"], {ev["a"], ev["b"]}) for ev in events] == \
             [("agglomerate", {0, 1}), ("bounce", {2, 3}), ("bounce", {2, 5})], events
+    assert_same_step(sc, app, reference)
+
+
+def test_pair_met_through_an_image_in_a_frame_far_from_both_velocities():
+    """The grid holds every box in one frame, whatever frame that is. Two
+    fast spheres far away set the frame's velocity at 6 m/s; sphere b, at
+    rest, is met across the periodic boundary by the image of p (1 m/s)
+    after 1e-5 s. In the frame both boxes sweep backwards, b's over 30 d,
+    p's image's over 25 d, and overlap; a box of b taken in another frame
+    (at rest, only b's start) would miss p's image, and the contact."""
+    L, T = 20 * D, 5e-5
+    xs = [(1.5 * D, 5 * D), (L - 0.5 * D, 5 * D), (5 * D, 15 * D), (15 * D, 15 * D)]
+    Us = [0.0, 1.0, 11.5, 11.5]
+    sc = dict(coeffs=coefficients(), deltaT=T,
+              spheres=[dict(d=D, rho=RHO, x=np.array([x, y, 0.0]),
+                            U=np.array([u, 0.0, 0.0]), omega=np.zeros(3), key=(0, k))
+                       for k, ((x, y), u) in enumerate(zip(xs, Us))],
+              box=np.array([L, 20 * D, D]), periodic=(True, False, False), walls=[],
+              images=[dict(index="1", shift=np.array([-L, 0, 0]))])
+    reference, app = run_reference(sc), run_app(sc)
+    for events in (reference.events, app["events"]):
+        assert [(ev["outcome"], {ev["a"], ev["b"]}) for ev in events] == \
+            [("bounce", {0, 1})], events
+        assert events[0]["time"] == pytest.approx(D / Us[1], rel=1e-9)   # a gap of 1 d
     assert_same_step(sc, app, reference)
 
 

@@ -32,6 +32,11 @@ class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
     const stepInput& input_;
     mutable DynamicList<label> near_;
 
+    const labelList& cellWallsOf(const label i) const
+    {
+        return cellWalls_[input_.procOf[i]][input_.cellOf[i]];
+    }
+
 public:
 
     cellWallFaces
@@ -49,7 +54,7 @@ public:
 
     virtual const labelUList& wallFaces(const label i) const
     {
-        return cellWalls_[input_.procOf[i]][input_.cellOf[i]];
+        return cellWallsOf(i);
     }
 
     virtual const labelUList& nearWalls(const label n) const
@@ -57,7 +62,7 @@ public:
         clearWithRoom(near_, n/8);
         for (label i = 0; i < n; ++i)
         {
-            if (cellWalls_[input_.procOf[i]][input_.cellOf[i]].size())
+            if (cellWallsOf(i).size())
             {
                 near_.append(i);
             }
@@ -753,12 +758,12 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
     // previous one's: the parcels the previous step had at the same places
     // are asked of memory a few ahead (a prefetch of a parcel since freed
     // does no harm; what is read is the list's own)
-    const label nKnown = min(parcels_.size(), cloud.size());
-    parcels_.setSize(cloud.size());
+    const label n = cloud.size();
+    const label nKnown = min(parcels_.size(), n);
+    parcels_.setSize(n);
 
     // Sized once and written in place: an append a list and parcel would
     // check and update each list's size
-    const label n = cloud.size();
     input_.spheres.setSize(n);
     input_.keys.setSize(n);
     input_.xEnd.setSize(n);

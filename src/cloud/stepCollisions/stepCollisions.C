@@ -84,10 +84,7 @@ Foam::boundBox Foam::stepCollisions::fixedBox
 {
     // At rest, it moves at -gridU_ in the grid's frame
     const sphere& s = fixed_[d];
-    const point x0(s.x - gridU_*t);
-    const point x1(s.x - gridU_*deltaT_);
-    const vector rr(s.r, s.r, s.r);
-    return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+    return sweptBox(s.x - gridU_*t, s.x - gridU_*deltaT_, s.r);
 }
 
 
@@ -672,12 +669,15 @@ void Foam::stepCollisions::run
         {
             if (p < nStart_)
             {
-                // pathBox(p, 0), its positions taken where the step starts
+                // pathBox(p, 0), without positionAt's start times (all 0)
                 const sphere& s = spheres_[p];
                 sumU += s.U;
-                const point x1((s.x + s.U*deltaT_) - gridU_*deltaT_);
-                const vector rr(s.r, s.r, s.r);
-                return boundBox(min(s.x, x1) - rr, max(s.x, x1) + rr);
+                return sweptBox
+                (
+                    s.x,
+                    (s.x + s.U*deltaT_) - gridU_*deltaT_,
+                    s.r
+                );
             }
             const image im(items_[p - nStart_]);
             if (im.index < 0)

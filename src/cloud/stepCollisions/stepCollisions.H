@@ -22,10 +22,12 @@ Description
     far the spheres move per step.
 
     Candidates come from a sweptBoxGrid of the boxes the spheres sweep in
-    the step, in the frame that moves at their mean velocity (spheres that
-    travel together sweep short boxes there; a contact is the same in any
-    frame); a sphere whose path changes adds its new box, so a path bent
-    by a collision meets every sphere it can reach.
+    the step, in a frame that moves at their mean velocity, that of the
+    previous step's spheres (spheres that travel together sweep short boxes
+    there; a contact is the same in any frame, and ties in time are broken
+    by index, so the outcome does not depend on the frame); a sphere whose
+    path changes adds its new box, so a path bent by a collision meets
+    every sphere it can reach.
 
     Positions are kept in frames: an image (index, shift) of a sphere is the
     sphere seen at x_index + shift (a periodic image across a cyclic patch);
@@ -351,17 +353,30 @@ private:
         //- Follow successors to the live sphere, adding their shifts
         void resolve(label& i, vector& shift) const;
 
+        //- Box of a sphere of radius r swept straight from x0 to x1
+        static boundBox sweptBox
+        (
+            const point& x0,
+            const point& x1,
+            const scalar r
+        )
+        {
+            const vector rr(r, r, r);
+            return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+        }
+
         //- Box that sphere i sweeps from time t to the end of the step, in
         //  the grid's frame
         boundBox pathBox(const label i, const scalar t) const
         {
             // In the frame moving at gridU_: contact is frame-independent,
             // and spheres that move together sweep short boxes there
-            const point x0(positionAt(i, t) - gridU_*t);
-            const point x1(positionAt(i, deltaT_) - gridU_*deltaT_);
-            const scalar r = spheres_[i].r;
-            const vector rr(r, r, r);
-            return boundBox(min(x0, x1) - rr, max(x0, x1) + rr);
+            return sweptBox
+            (
+                positionAt(i, t) - gridU_*t,
+                positionAt(i, deltaT_) - gridU_*deltaT_,
+                spheres_[i].r
+            );
         }
 
         //- Box of deposit d from time t to the end of the step, in the

@@ -72,7 +72,6 @@ class sweptBoxGrid
         };
 
 
-
     // Private data
 
         //- Box of each item: those given, then those added
