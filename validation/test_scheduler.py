@@ -158,7 +158,7 @@ def run_app(sc, candidates=False):
         foamfile.foam_dict({"cohesiveHardSphereCoeffs": sc["coeffs"]}),
         foamfile.foam_list("spheres", spheres),
         foamfile.foam_list("images", sc.get("images") or images(sc)),
-        foamfile.foam_list("walls", [polygon(w) for w in sc["walls"]]),
+        foamfile.foam_list("walls", [w if "points" in w else polygon(w) for w in sc["walls"]]),
     ]) + "\n"
     out = cc.run_text(text, app=APP, options=["-candidates"] if candidates else [])
     return dict(events=[r for r in out if "event" in r],
@@ -388,6 +388,50 @@ def test_wall_face_widened_by_the_radius():
         assert events[0]["time"] == pytest.approx((3 * D - r) / v, rel=1e-12)
         np.testing.assert_allclose([s["U"][0] for s in final], [-v, v], rtol=1e-12)
     assert_same_step(sc, app, reference)
+
+
+def test_stepped_wall_face_behind_its_run_first_face_is_met():
+    """Parallel faces are one run of nearly one plane, skipped together by a
+    sphere that cannot reach it: the bound is over every face of the run. The
+    run's first face is six diameters ahead, out of the sphere's reach in the
+    step; a face of the same normal three diameters ahead is on its path."""
+    v, r = 0.1, D / 2
+    sc = dict(coeffs=coefficients(cohesion="none"), deltaT=4 * D / v,
+              spheres=[dict(d=D, rho=RHO, x=np.zeros(3), U=np.array([v, 0, 0]),
+                            omega=np.zeros(3), key=(0, 0))],
+              box=np.ones(3), periodic=(False,) * 3,
+              walls=[dict(axis=0, offset=6 * D, outward=1, lo=(-1, -1), hi=(-0.5, 1)),
+                     dict(axis=0, offset=3 * D, outward=1, lo=(-0.1, -1), hi=(0.1, 1))])
+    reference, app = run_reference(sc), run_app(sc)
+    for events in (reference.events, app["events"]):
+        assert [(ev["event"], ev["a"], ev["wall"]) for ev in events] == [("wall", 0, 1)]
+        assert events[0]["time"] == pytest.approx((3 * D - r) / v, rel=1e-12)
+    assert_same_step(sc, app, reference)
+
+
+def test_tilted_wall_face_far_along_its_run_is_met():
+    """A face whose normal is within the run's tolerance of the first face's
+    but tilted (a wall of large curvature), a metre along the wall from it:
+    its plane is three diameters ahead where the first's is six, and the
+    sphere meets it as the tilted plane has it (no reference: its faces are
+    square to the axes)."""
+    v, r, a = 0.1, D / 2, 5e-4
+    n = np.array([math.cos(a), math.sin(a), 0.0])
+    t1, t2 = np.array([-math.sin(a), math.cos(a), 0.0]), np.array([0.0, 0.0, 1.0])
+    c = np.array([3 * D, 0.0, 0.0])
+    tilted = dict(centre=c, normal=n,
+                  points=[c + 0.1 * (su * t1 + sv * t2)
+                          for su, sv in ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+    sc = dict(coeffs=coefficients(cohesion="none"), deltaT=4 * D / v,
+              spheres=[dict(d=D, rho=RHO, x=np.zeros(3), U=np.array([v, 0, 0]),
+                            omega=np.zeros(3), key=(0, 0))],
+              box=np.ones(3), periodic=(False,) * 3,
+              walls=[polygon(dict(axis=0, offset=6 * D, outward=1, lo=(-1, -1),
+                                  hi=(-0.9, 1))),
+                     tilted])
+    events = run_app(sc)["events"]
+    assert [(ev["event"], ev["a"], ev["wall"]) for ev in events] == [("wall", 0, 1)]
+    assert events[0]["time"] == pytest.approx((3 * D - r / math.cos(a)) / v, rel=1e-9)
 
 
 def test_agglomerate_met_through_its_second_parent_across_the_boundary():

@@ -29,6 +29,7 @@ class Foam::CohesiveHardSphere<CloudType>::cellWallFaces
 {
     const List<stepCollisions::wallFace>& walls_;
     const List<labelListList>& cellWalls_;
+    const List<List<List<stepCollisions::wallPlane>>>& cellPlanes_;
     const stepInput& input_;
     mutable DynamicList<label> near_;
 
@@ -43,11 +44,13 @@ public:
     (
         const List<stepCollisions::wallFace>& walls,
         const List<labelListList>& cellWalls,
+        const List<List<List<stepCollisions::wallPlane>>>& cellPlanes,
         const stepInput& input
     )
     :
         walls_(walls),
         cellWalls_(cellWalls),
+        cellPlanes_(cellPlanes),
         input_(input),
         near_()
     {}
@@ -55,6 +58,14 @@ public:
     virtual const labelUList& wallFaces(const label i) const
     {
         return cellWallsOf(i);
+    }
+
+    virtual const UList<stepCollisions::wallPlane>& wallPlanes
+    (
+        const label i
+    ) const
+    {
+        return cellPlanes_[input_.procOf[i]][input_.cellOf[i]];
     }
 
     virtual const labelUList& nearWalls(const label n) const
@@ -656,6 +667,23 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         stepWalls_.transfer(walls);
         stepCellWalls_[0].transfer(cellWalls);
     }
+
+    // The runs of nearly one plane, where the step is run
+    if (Pstream::master())
+    {
+        forAll(stepCellWalls_, proci)
+        {
+            labelListList& cellWalls = stepCellWalls_[proci];
+            List<List<stepCollisions::wallPlane>>& planes =
+                stepCellPlanes_[proci];
+            planes.setSize(cellWalls.size());
+            forAll(cellWalls, celli)
+            {
+                planes[celli] =
+                    stepCollisions::groupWalls(stepWalls_, cellWalls[celli]);
+            }
+        }
+    }
 }
 
 
@@ -771,8 +799,24 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
     input_.cellOf.setSize(n);
     keysBefore_.setSize(n);
 
-    constexpr label ahead = 8;
+    // The mesh's entries of a parcel's position depend on each other
+    // (face, its points' indices, the points): each asked for a few parcels
+    // ahead of the one before, on the list's own parcels, found by walking
+    // it ahead
+    constexpr label ahead = 16;
+    constexpr label faceAhead = 8;
+    constexpr label pointsAhead = 4;
     const tetPositions::pass position(positions_);
+    auto faceLead = cloud.begin();
+    auto pointsLead = cloud.begin();
+    for (label j = 0; j < faceAhead && faceLead != cloud.end(); ++j)
+    {
+        ++faceLead;
+        if (j < pointsAhead)
+        {
+            ++pointsLead;
+        }
+    }
     compensatedSum mass;
     label k = 0;
     for (parcelType& p : cloud)
@@ -781,10 +825,22 @@ void Foam::CohesiveHardSphere<CloudType>::gather(const label nSpheres)
         {
             const char* next =
                 reinterpret_cast<const char*>(parcels_[k + ahead]);
+            // Every line it spans: a parcel need not start one
             for (size_t b = 0; b < sizeof(parcelType); b += 64)
             {
                 __builtin_prefetch(next + b);
             }
+            __builtin_prefetch(next + sizeof(parcelType) - 1);
+        }
+        if (faceLead != cloud.end())
+        {
+            position.prefetchFace(*faceLead);
+            ++faceLead;
+        }
+        if (pointsLead != cloud.end())
+        {
+            position.prefetchPoints(*pointsLead);
+            ++pointsLead;
         }
         parcels_[k] = &p;
         checkParcel(p);
@@ -1635,6 +1691,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     wallOfFace_(),
     stepWalls_(),
     stepCellWalls_(Pstream::nProcs()),
+    stepCellPlanes_(Pstream::nProcs()),
     parcels_(),
     keysBefore_(),
     input_(),
@@ -1643,7 +1700,10 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     exported_(),
     cellStart_(),
     cellOrder_(),
-    wallSource_(new cellWallFaces(stepWalls_, stepCellWalls_, input_)),
+    wallSource_
+    (
+        new cellWallFaces(stepWalls_, stepCellWalls_, stepCellPlanes_, input_)
+    ),
     step_(),
     outcomes_(Pstream::nProcs()),
     mergedKeys_(),

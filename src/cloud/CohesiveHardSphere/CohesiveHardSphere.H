@@ -289,10 +289,12 @@ private:
         //- Index in meshWalls_ of a wall face of the mesh
         Map<label> wallOfFace_;
 
-        //- The wall faces the step's spheres may touch, and those in range
-        //  of each cell of each processor (indices into stepWalls_)
+        //- The wall faces the step's spheres may touch, those in range
+        //  of each cell of each processor (indices into stepWalls_), and
+        //  their runs of nearly one plane
         List<stepCollisions::wallFace> stepWalls_;
         List<labelListList> stepCellWalls_;
+        List<List<List<stepCollisions::wallPlane>>> stepCellPlanes_;
 
         //- This processor's particles of the step, in the cloud's order,
         //  and their keys (after the step, the parcels are only the next

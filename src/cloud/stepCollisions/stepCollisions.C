@@ -59,6 +59,63 @@ bool Foam::stepCollisions::withinFace
 }
 
 
+Foam::List<Foam::stepCollisions::wallPlane> Foam::stepCollisions::groupWalls
+(
+    const UList<wallFace>& walls,
+    labelList& faces
+)
+{
+    // Each face joins one of the last few runs whose normal it shares, or
+    // starts one: faces of a patch come in order along it, and a long
+    // search would cost a mesh of curved walls its square
+    const label searched = 8;
+    DynamicList<wallPlane> runs;
+    labelList runOf(faces.size());
+    forAll(faces, k)
+    {
+        const wallFace& w = walls[faces[k]];
+        label g = runs.size() - 1;
+        while
+        (
+            g >= 0
+         && g >= runs.size() - searched
+         && mag(w.normal - runs[g].normal) > 1e-3
+        )
+        {
+            --g;
+        }
+        if (g < 0 || g < runs.size() - searched)
+        {
+            g = runs.size();
+            runs.append(wallPlane{w.centre, w.normal, 0, 0, 0, 0});
+        }
+        runOf[k] = g;
+        ++runs[g].end;
+    }
+
+    // The runs' faces in order, with their bounds
+    label start = 0;
+    for (wallPlane& g : runs)
+    {
+        g.start = start;
+        start += g.end;
+        g.end = g.start;
+    }
+    labelList ordered(faces.size());
+    forAll(faces, k)
+    {
+        wallPlane& g = runs[runOf[k]];
+        const wallFace& w = walls[faces[k]];
+        g.tilt = max(g.tilt, mag(w.normal - g.normal));
+        g.lowest = min(g.lowest, (w.centre - g.origin) & w.normal);
+        ordered[g.end++] = faces[k];
+    }
+    faces.transfer(ordered);
+
+    return List<wallPlane>(std::move(runs));
+}
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::stepCollisions::resolve(label& i, vector& shift) const
@@ -348,9 +405,34 @@ void Foam::stepCollisions::queueAll(const label i, const scalar t)
         }
     }
 
-    for (const label w : source_.wallFaces(host_[i]))
+    queueWalls(i, t);
+}
+
+
+void Foam::stepCollisions::queueWalls(const label i, const scalar t)
+{
+    const label host = host_[i];
+    const labelUList& faces = source_.wallFaces(host);
+    if (faces.empty())
     {
-        queueWall(i, w, t);
+        return;
+    }
+
+    const sphere& s = spheres_[i];
+    const point x(positionAt(i, t));
+
+    // The time left, beyond round-off in queueWall's t + tau
+    const scalar T = (deltaT_ - t) + 1e-9*deltaT_;
+
+    for (const wallPlane& g : source_.wallPlanes(host))
+    {
+        if (mayReach(g, x, s.U, s.r, T))
+        {
+            for (label k = g.start; k < g.end; ++k)
+            {
+                queueWall(i, faces[k], t);
+            }
+        }
     }
 }
 
@@ -719,10 +801,7 @@ void Foam::stepCollisions::run
 
     for (const label i : source_.nearWalls(nStart_))
     {
-        for (const label w : source_.wallFaces(i))
-        {
-            queueWall(i, w, 0);
-        }
+        queueWalls(i, 0);
     }
 
     while (!queue_.empty())

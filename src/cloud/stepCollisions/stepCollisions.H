@@ -125,6 +125,26 @@ public:
             label patch;
         };
 
+        //- A run of wall faces of nearly one plane, entries [start, end) of
+        //  a list of faces: a sphere that cannot reach any of their planes
+        //  in the step skips them all (a sphere near a flat wall sees many
+        //  of its faces)
+        struct wallPlane
+        {
+            //- The first face's centre and normal
+            point origin;
+            vector normal;
+
+            //- Largest |n_f - normal| of the run's faces
+            scalar tilt;
+
+            //- Least (c_f - origin) & n_f of the run's faces
+            scalar lowest;
+
+            label start;
+            label end;
+        };
+
         //- Walls a sphere may touch: supplied by the cloud (or a test)
         class wallSource
         {
@@ -132,8 +152,13 @@ public:
 
             virtual ~wallSource() = default;
 
-            //- Wall faces (indices into walls()) sphere i may touch
+            //- Wall faces (indices into walls()) sphere i may touch, in
+            //  runs of nearly one plane
             virtual const labelUList& wallFaces(const label i) const = 0;
+
+            //- The runs of wallFaces(i) (groupWalls' of them)
+            virtual const UList<wallPlane>& wallPlanes(const label i) const
+                = 0;
 
             //- Those of the given spheres 0 .. n-1 whose wallFaces are not
             //  empty, in order (a call each, not one a sphere, at a step's
@@ -408,6 +433,10 @@ private:
         //- Queue the next wall contact of sphere i with wall w, from t
         void queueWall(const label i, const label w, const scalar t);
 
+        //- Queue the next contacts of sphere i with the wall faces it may
+        //  touch, from t
+        void queueWalls(const label i, const scalar t);
+
         //- Queue the contact of sphere i with deposit d seen at
         //  x_d + shift, from t
         void queueFixed
@@ -513,6 +542,45 @@ public:
         //- Whether point p of a face's plane lies within the face, widened
         //  by tol
         static bool withinFace(const point& p, const wallFace& w, const scalar tol);
+
+        //- Whether a sphere of radius r at x moving at U may touch a face
+        //  of the run within time T, as queueWall has it (approaching, with
+        //  a gap it closes within T), bounded over the run's faces with a
+        //  margin beyond round-off: false only if it touches none. Inline:
+        //  the test of every sphere near a wall.
+        static bool mayReach
+        (
+            const wallPlane& g,
+            const point& x,
+            const vector& U,
+            const scalar r,
+            const scalar T
+        )
+        {
+            const scalar magU = mag(U);
+            const scalar unMax = (U & g.normal) + magU*(g.tilt + 1e-12);
+            if (!(unMax > 0))
+            {
+                return false;
+            }
+            const vector d(x - g.origin);
+            const scalar magD = mag(d);
+            const scalar hMax =
+                (d & g.normal) + magD*g.tilt - g.lowest
+              + 1e-9*(magD + r) + 1e-12*(mag(x) + mag(g.origin));
+            const scalar gapMin = -(hMax + r);
+            return gapMin <= unMax*T;
+        }
+
+        //- Order the faces (indices into walls) into runs of nearly one
+        //  plane (a face joins the latest of the last eight runs whose
+        //  first normal is within 1e-3 of its own), in their order
+        //  otherwise, and give the runs
+        static List<wallPlane> groupWalls
+        (
+            const UList<wallFace>& walls,
+            labelList& faces
+        );
 
 
     // Member Functions

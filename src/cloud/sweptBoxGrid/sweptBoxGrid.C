@@ -17,7 +17,7 @@ Foam::sweptBoxGrid::sweptBoxGrid()
     boxes_(),
     origin_(Zero),
     binLow_(Zero),
-    invBinSize_(1),
+    invBinSize_(vector::one),
     nBins_(1, 1, 1),
     binStart_(),
     binItems_(),
@@ -40,7 +40,7 @@ void Foam::sweptBoxGrid::clear(const label nItems)
     added_.clear();
     origin_ = Zero;
     binLow_ = Zero;
-    invBinSize_ = 1;
+    invBinSize_ = vector::one;
     nBins_ = labelVector(1, 1, 1);
     binItems_.clear();
     binStart_.clear();

@@ -20,7 +20,8 @@ Description
     rounded outward: they contain the boxes given, so that no overlap is
     lost, at half the memory (a few more candidates, of no contact, in a
     domain many orders of magnitude larger than the boxes).
-    The bin size follows the boxes (twice their mean largest side), and is
+    The bins' sides follow the boxes (twice their mean side in each
+    direction: long bins for the long, thin paths of a shear flow), and are
     enlarged when the bins would outnumber the boxes, so that memory and
     time stay linear in the number of spheres for any spread of the
     particles. A dimension the boxes do not extend in (the normal of a 2-D
@@ -83,8 +84,8 @@ class sweptBoxGrid
         //- Lowest corner of the bins, relative to the origin
         vector binLow_;
 
-        //- Inverse of the bins' side
-        scalar invBinSize_;
+        //- Inverse of the bins' side in each direction
+        vector invBinSize_;
 
         //- Bins in each direction
         labelVector nBins_;
@@ -135,7 +136,7 @@ class sweptBoxGrid
             // Clamped before truncation (the floor, once not negative)
             return label
             (
-                min(max((x - binLow_[d])*invBinSize_, scalar(0)), nBins_[d] - 1)
+                min(max((x - binLow_[d])*invBinSize_[d], scalar(0)), nBins_[d] - 1)
             );
         }
 

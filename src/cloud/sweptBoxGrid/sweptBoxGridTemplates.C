@@ -45,27 +45,35 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     const boundBox first(boxOf(0));
     origin_ = first.min();
     boundBox all(first);
-    scalar sumSide = 0;
+    vector sumSpan(Zero);
     for (label p = 0; p < nGiven; ++p)
     {
         const boundBox bb(p ? boxOf(p) : first);
         all.add(bb);
-        sumSide += cmptMax(bb.span());
+        sumSpan += bb.span();
         boxes_.append(toFloat(bb));
     }
     binLow_ = all.min() - origin_;
 
-    scalar binSize = max(2*sumSide/nGiven, VSMALL);
+    // Each direction's side from the boxes' sides in it: paths along a
+    // shear flow are long and thin, and square bins of their length would
+    // hold many that pass side by side
+    vector binSize(2*sumSpan/nGiven);
+    for (direction d = 0; d < 3; ++d)
+    {
+        binSize[d] = max(binSize[d], VSMALL);
+    }
 
-    // Bins in each direction for a bin size, one in directions of no extent
+    // Bins in each direction for the bins' sides, one in directions of no
+    // extent
     const scalar maxBins = scalar(nGiven) + 8;
     const vector span(all.span());
-    auto binsFor = [&span, maxBins](const scalar h)
+    auto binsFor = [&span, maxBins](const vector& h)
     {
         labelVector n;
         for (direction d = 0; d < 3; ++d)
         {
-            n[d] = label(min(max(std::ceil(span[d]/h), scalar(1)), maxBins));
+            n[d] = label(min(max(std::ceil(span[d]/h[d]), scalar(1)), maxBins));
         }
         return n;
     };
@@ -89,7 +97,7 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
         binSize *= 1.01*std::pow(n/maxBins, 1.0/max(dims, label(1)));
     }
 
-    invBinSize_ = 1/binSize;
+    invBinSize_ = cmptDivide(vector::one, binSize);
     const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
 
     // Counting sort of the items into the bins they cover: counts, their

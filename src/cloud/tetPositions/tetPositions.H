@@ -79,6 +79,25 @@ public:
                 centres_(tp.mesh_.cellCentres())
             {}
 
+            //- Ask memory for the tables' entries of particle p's face and
+            //  cell, a few particles before its position is asked for
+            void prefetchFace(const particle& p) const
+            {
+                __builtin_prefetch(&tp_.faceStart_[p.tetFace()]);
+                __builtin_prefetch(&owner_[p.tetFace()]);
+                __builtin_prefetch(&centres_[p.cell()]);
+            }
+
+            //- Ask memory for the indices of particle p's points (reads
+            //  its face's entry: prefetchFace's, a few particles after it)
+            void prefetchPoints(const particle& p) const
+            {
+                __builtin_prefetch
+                (
+                    &tp_.facePoints_[tp_.faceStart_[p.tetFace()]]
+                );
+            }
+
             //- Position of particle p
             point operator()(const particle& p) const
             {

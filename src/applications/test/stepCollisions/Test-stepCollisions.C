@@ -79,6 +79,8 @@ class allWalls
 
     labelList all_;
 
+    List<stepCollisions::wallPlane> planes_;
+
     mutable labelList near_;
 
 public:
@@ -87,12 +89,21 @@ public:
     :
         walls_(walls),
         all_(identity(walls.size())),
+        planes_(stepCollisions::groupWalls(walls, all_)),
         near_()
     {}
 
     virtual const labelUList& wallFaces(const label) const
     {
         return all_;
+    }
+
+    virtual const UList<stepCollisions::wallPlane>& wallPlanes
+    (
+        const label
+    ) const
+    {
+        return planes_;
     }
 
     virtual const labelUList& nearWalls(const label n) const
