@@ -649,6 +649,12 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
         new InteractionLists<parcelType>(mesh, range, false, cloud.U().name())
     );
     range_ = range;
+
+    // Its direct list (each cell's neighbours within range) serves a
+    // cell-pair search, which this model does not do: kept, it would stay
+    // for the run, a hundred MB at 17 cells' range on a 40 000-cell mesh
+    // (the lists are this model's own, not const)
+    const_cast<labelListList&>(il_->dil()).clear();
 #ifdef __GLIBC__
     // Give back the octrees' memory (tens of MB on a large mesh, in many
     // small blocks that glibc would otherwise keep)
