@@ -28,7 +28,9 @@ Description
       twice the largest radius plus four times the largest displacement per
       step (with 50% headroom, grown when needed), refer the periodic images
       of particles across cyclic patches and the wall faces near each cell,
-      those beyond cyclic and processor patches included;
+      those beyond cyclic and processor patches included (their list of
+      cell pairs, for a cell-pair search this model does not do, is freed
+      after each build);
     - particles that collided are moved by OpenFOAM's tracking to where
       their new paths end (ParcelMover); agglomerates replace their parents
       as new parcels (AgglomerateInjector);

@@ -74,17 +74,13 @@ Foam::List<Foam::stepCollisions::wallPlane> Foam::stepCollisions::groupWalls
     forAll(faces, k)
     {
         const wallFace& w = walls[faces[k]];
+        const label oldest = max(runs.size() - searched, label(0));
         label g = runs.size() - 1;
-        while
-        (
-            g >= 0
-         && g >= runs.size() - searched
-         && mag(w.normal - runs[g].normal) > 1e-3
-        )
+        while (g >= oldest && mag(w.normal - runs[g].normal) > 1e-3)
         {
             --g;
         }
-        if (g < 0 || g < runs.size() - searched)
+        if (g < oldest)
         {
             g = runs.size();
             runs.append(wallPlane{w.centre, w.normal, 0, 0, 0, 0});

@@ -41,7 +41,9 @@ Description
     face polygon, widened by the sphere's radius. The face's wall law
     (cohesiveHardSphereWallLaw) decides the outcome; a face without one
     rebounds the sphere smoothly with restitution 1, keeping its spin
-    (Kosinski & Hoffmann, Section 7).
+    (Kosinski & Hoffmann, Section 7). A sphere's wall faces come in runs of
+    nearly one plane (groupWalls): it tests a run's faces one by one only
+    if it may reach their planes within the step (mayReach).
 
     Deposits are immovable spheres: given ones (fixed in earlier steps) and
     those a wall law with deposition on fixes where they touched, at rest.

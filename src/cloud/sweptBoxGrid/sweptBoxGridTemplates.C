@@ -58,11 +58,7 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     // Each direction's side from the boxes' sides in it: paths along a
     // shear flow are long and thin, and square bins of their length would
     // hold many that pass side by side
-    vector binSize(2*sumSpan/nGiven);
-    for (direction d = 0; d < 3; ++d)
-    {
-        binSize[d] = max(binSize[d], VSMALL);
-    }
+    vector binSize(max(2*sumSpan/nGiven, vector::uniform(VSMALL)));
 
     // Bins in each direction for the bins' sides, one in directions of no
     // extent
