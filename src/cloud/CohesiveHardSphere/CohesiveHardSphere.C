@@ -650,20 +650,29 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
     );
     range_ = range;
 
-    // Its direct list (each cell's neighbours within range) serves a
-    // cell-pair search, which this model does not do: kept, it would stay
-    // for the run, a hundred MB at 17 cells' range on a 40 000-cell mesh
-    // (the lists are this model's own, not const)
-    const_cast<labelListList&>(il_->dil()).clear();
-#ifdef __GLIBC__
-    // Give back the octrees' memory (tens of MB on a large mesh, in many
-    // small blocks that glibc would otherwise keep)
-    malloc_trim(0);
-#endif
-
     List<stepCollisions::wallFace> walls;
     labelListList cellWalls;
     localWalls(walls, cellWalls);
+
+    // Only the referral of particles is used from here on, which reads ril,
+    // cellMap and the cells to distribute. The cell-pair and wall-face
+    // lists (a hundred MB at 17 cells' range on a 40 000-cell mesh) would
+    // stay for the run, and freeing one alone gives little back: the build
+    // made them cell by cell, interleaved (the lists are this model's own,
+    // not const)
+    InteractionLists<parcelType>& il = il_();
+    const_cast<labelListList&>(il.dil()).clear();
+    const_cast<labelListList&>(il.dwfil()).clear();
+    const_cast<labelListList&>(il.rwfil()).clear();
+    const_cast<labelListList&>(il.rwfilInverse()).clear();
+    const_cast<labelListList&>(il.rilInverse()).clear();
+    const_cast<List<referredWallFace>&>(il.referredWallFaces()).clear();
+#ifdef __GLIBC__
+    // Give back the octrees' and those lists' memory (in many small blocks
+    // that glibc would otherwise keep)
+    malloc_trim(0);
+#endif
+
     if (Pstream::parRun())
     {
         gatherWalls(walls, cellWalls);

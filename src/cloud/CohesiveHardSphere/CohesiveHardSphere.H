@@ -28,9 +28,10 @@ Description
       twice the largest radius plus four times the largest displacement per
       step (with 50% headroom, grown when needed), refer the periodic images
       of particles across cyclic patches and the wall faces near each cell,
-      those beyond cyclic and processor patches included (their list of
-      cell pairs, for a cell-pair search this model does not do, is freed
-      after each build);
+      those beyond cyclic and processor patches included (once the wall
+      lists are taken from them, only the particles' referral is kept: the
+      cell pairs, for a cell-pair search this model does not do, and the
+      wall-face lists are freed after each build);
     - particles that collided are moved by OpenFOAM's tracking to where
       their new paths end (ParcelMover); agglomerates replace their parents
       as new parcels (AgglomerateInjector);
