@@ -42,16 +42,21 @@ def _timed_restart(directory, start, steps, dt, profile=False):
     with ``profile`` the phase_times of its second half: written at its
     middle and end, as few writes as that, whose scene reports the counters
     phase times); the times it wrote are removed, so that the next run
-    starts alike."""
+    starts alike. A timed run writes once, as a user's does, in one more
+    step that is not timed: a write is not a step's work, and with
+    agglomerates the cloud's diameters, densities and angular momenta are
+    no longer uniform lists (at 200 000 particles a write takes about a
+    second longer than none's, which in the mean of 17 steps would be 7%
+    of a step)."""
     control = os.path.join(directory, "system", "controlDict")
     with open(control) as fh:
         text = fh.read()
-    entries = {"startFrom": "latestTime", "endTime": exact(start + steps * dt)}
-    if profile:
-        # runTime counts from the start: writes after half the steps and at the end
-        entries.update(writeControl="runTime", writeInterval=exact(steps * dt / 2))
-    else:
-        entries.update(writeControl="timeStep", writeInterval="%d" % steps)
+    run = steps if profile else steps + 1
+    # runTime counts from the start: writes after half the steps and at the
+    # end, or at the end
+    entries = {"startFrom": "latestTime", "endTime": exact(start + run * dt),
+               "writeControl": "runTime",
+               "writeInterval": exact(run * dt / 2 if profile else run * dt)}
     text = replace_entries(text, entries, where=control).replace(PROFILING, "")
     if profile:
         text += PROFILING
@@ -59,7 +64,8 @@ def _timed_restart(directory, start, steps, dt, profile=False):
         fh.write(text)
     peak = run_application(directory, [SOLVER], timeout=RUN_TIMEOUT)
     log = os.path.join(directory, "log." + SOLVER)
-    cost = step_cost(parse_log(log), 3)
+    logged = parse_log(log)
+    cost = step_cost(logged if profile else logged[:-1], 3)
     phases = phase_times(directory) if profile else None
     for name in os.listdir(directory):
         try:
