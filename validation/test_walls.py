@@ -550,19 +550,21 @@ def assert_deposit_run(gas, end):
 def test_cloud_deposits_grow_and_never_move(tmp_path):
     """A deposits on the wall where it touched; B bounces off the deposit
     as off an immovable sphere; C deposits onto it; the list and the
-    counters per patch; serial, and decomposed in two with A's deposit on
-    the processor boundary, alike."""
+    counters per patch; serial, and decomposed with A's deposit on the
+    processor boundary, in two and in four (two of them empty), alike."""
     steps, dt = 14, 0.5e-3
     serial = deposit_gas(tmp_path / "serial", steps, dt)
     hdg.run_case(serial["directory"])
     assert_deposit_run(serial, steps * dt)
-    decomposed = deposit_gas(tmp_path / "decomposed", steps, dt)
-    hdg.run_case(decomposed["directory"], ranks=2, n=(2, 1, 1))
-    assert_deposit_run(decomposed, steps * dt)
-    a, b = (readers.read_deposits(gas["directory"]) for gas in (serial, decomposed))
-    assert list(a["patch"]) == list(b["patch"])
-    for key in ("time", "x", "d"):
-        np.testing.assert_allclose(b[key], a[key], rtol=1e-12)
+    a = readers.read_deposits(serial["directory"])
+    for ranks, n in ((2, (2, 1, 1)), (4, (2, 2, 1))):
+        decomposed = deposit_gas(tmp_path / ("decomposed%d" % ranks), steps, dt)
+        hdg.run_case(decomposed["directory"], ranks=ranks, n=n)
+        assert_deposit_run(decomposed, steps * dt)
+        b = readers.read_deposits(decomposed["directory"])
+        assert list(a["patch"]) == list(b["patch"])
+        for key in ("time", "x", "d"):
+            np.testing.assert_allclose(b[key], a[key], rtol=1e-12)
 
 
 def test_cloud_deposits_survive_a_restart(tmp_path):
