@@ -80,22 +80,30 @@ public:
             {}
 
             //- Ask memory for the tables' entries of particle p's face and
-            //  cell, a few particles before its position is asked for
+            //  cell, a few particles before its position is asked for (the
+            //  tables are of the mesh as constructed: none asked for once
+            //  its topology may have changed)
             void prefetchFace(const particle& p) const
             {
-                __builtin_prefetch(&tp_.faceStart_[p.tetFace()]);
-                __builtin_prefetch(&owner_[p.tetFace()]);
-                __builtin_prefetch(&centres_[p.cell()]);
+                if (static_)
+                {
+                    __builtin_prefetch(&tp_.faceStart_[p.tetFace()]);
+                    __builtin_prefetch(&owner_[p.tetFace()]);
+                    __builtin_prefetch(&centres_[p.cell()]);
+                }
             }
 
             //- Ask memory for the indices of particle p's points (reads
             //  its face's entry: prefetchFace's, a few particles after it)
             void prefetchPoints(const particle& p) const
             {
-                __builtin_prefetch
-                (
-                    &tp_.facePoints_[tp_.faceStart_[p.tetFace()]]
-                );
+                if (static_)
+                {
+                    __builtin_prefetch
+                    (
+                        &tp_.facePoints_[tp_.faceStart_[p.tetFace()]]
+                    );
+                }
             }
 
             //- Position of particle p
