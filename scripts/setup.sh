@@ -145,6 +145,21 @@ if [ ! -f "$lnStamp" ]; then
 fi
 
 mkdir -p "$FOAM_USER_LIBBIN" "$FOAM_USER_APPBIN"
+# wmake's dependency files name every file a source read; after a checkout
+# that removed one of the project's headers wmake would stop with "No rule
+# to make target": the files that name one no longer there, and the links
+# to it, go (wmake makes the dependencies anew)
+find "$top/lnInclude" -xtype l -delete 2>/dev/null || true
+while IFS= read -r -d '' dep; do
+    root=${dep%%/Make/*}
+    while read -r f _; do
+        case $f in ''|'$('*|*:) continue ;; esac
+        if [ ! -e "$root/$f" ]; then
+            rm -f "$dep"
+            break
+        fi
+    done < "$dep"
+done < <(find "$top" -path "$top/.openfoam" -prune -o -path '*/Make/*' -name '*.dep' -print0)
 say "building the library (wmake libso)"
 (cd "$top" && wmake -s libso) || die "building libcohesiveHardSphere.so failed"
 shopt -s nullglob
