@@ -475,3 +475,31 @@ def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims, ranks):
         "apply", "counters")
     assert {ph: calls for ph, (calls, _) in profile.items()} == {ph: 10 for ph in phases}
     assert readers.read_collisions(gas["directory"])["collisions"][-1] > 50
+
+
+def test_neighbour_range_has_a_fifth_over_the_fluids_paths(tmp_path):
+    """InteractionLists' range (updateInteractionLists): the step's reach,
+    twice the largest radius plus four times the largest displacement, with
+    50% headroom on the radii and on the particles' paths beyond the
+    fluid's and 20% on the paths the fluid's largest speed bounds (its cell
+    pairs, which the constructor builds for every cell, grow as the square
+    of the range on the channel's mesh: at 50% on all they were the peak
+    memory, 1.35 times none's, at 200 000 particles and ten times the
+    tutorial's step). The channel of issue 15 at ten times the step, its
+    particles started with the fluid's velocity, never above its largest
+    at the cell centres: 3 r + 1.2 (4 U_max dt), to round-off."""
+    from cohesivehs.benchmark.speed import SPEED_HEIGHT
+    from cohesivehs.cases import channel
+    from cohesivehs.run import run_application
+    dt0 = channel.derive(channel.parser().parse_args(
+        ["-H", repr(SPEED_HEIGHT), "-particles", "2000"]))["cloudDeltaT"]
+    case = channel.channel_case(str(tmp_path / "channel"), 2000, "cohesiveHardSphere",
+                                steps=2, delta_t=10 * dt0, height=SPEED_HEIGHT)
+    run_application(case["directory"], ["icoUncoupledKinematicParcelFoam"])
+    log = open(os.path.join(case["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
+    ranges = [float(r) for r in re.findall(r"cohesiveHardSphere: neighbour range (\S+) m", log)]
+    text = open(os.path.join(case["directory"], "0", "U")).read()
+    body = text[text.index("internalField"):text.index("boundaryField")]
+    u_max = max(float(u) for u in re.findall(r"\(([^ ()]+) 0 0\)", body))
+    expected = 3 * materials.D / 2 + 1.2 * 4 * u_max * 10 * dt0
+    assert len(ranges) == 1 and ranges[0] == pytest.approx(expected, rel=1e-12)

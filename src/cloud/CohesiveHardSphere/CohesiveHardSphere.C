@@ -1856,10 +1856,21 @@ void Foam::CohesiveHardSphere<CloudType>::updateInteractionLists
     if (rMax > 0 && (!il_.valid() || range > range_))
     {
         // Particles pick up the fluid's speed: allow for it at once rather
-        // than rebuild as they do
+        // than rebuild as they do. Headroom, so that the lists are not
+        // rebuilt every few steps: half as much again on the radii (they
+        // grow as particles agglomerate) and on the particles' paths beyond
+        // the fluid's, a fifth on the paths the fluid's speed bounds (what
+        // the drag gives the particles; the cell pairs InteractionLists
+        // builds grow as the square of the range in a plane)
         const scalar UFluid =
             gMax(mag(this->owner().U())().primitiveField());
-        buildInteractionLists(1.5*max(range, 2*rMax + 4*UFluid*dt));
+        const scalar paths = 4*UMax*dt;
+        const scalar fluidPaths = 4*UFluid*dt;
+        buildInteractionLists
+        (
+            1.5*2*rMax + 1.2*max(paths, fluidPaths)
+          + 0.3*max(paths - fluidPaths, scalar(0))
+        );
     }
 }
 

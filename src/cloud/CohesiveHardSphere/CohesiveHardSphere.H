@@ -26,7 +26,9 @@ Description
     - candidates are the particles whose swept paths can meet
       (sweptBoxGrid); OpenFOAM's InteractionLists, built for a range of
       twice the largest radius plus four times the largest displacement per
-      step (with 50% headroom, grown when needed), refer the periodic images
+      step (with 50% headroom on the radii and on the particles' paths
+      beyond the fluid's, 20% on the paths the fluid's largest speed
+      bounds; grown when needed), refer the periodic images
       of particles across cyclic patches and the wall faces near each cell,
       those beyond cyclic and processor patches included (once the wall
       lists are taken from them, only the particles' referral is kept: the
