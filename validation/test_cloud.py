@@ -23,7 +23,10 @@ import pytest
 from cohesivehs import calculator as cc
 from cohesivehs import foamfile, materials, readers
 from cohesivehs.benchmark import core as bm
+from cohesivehs.benchmark import speed
+from cohesivehs.cases import channel
 from cohesivehs.cases import gas as hdg
+from cohesivehs.run import run_application
 from cohesivehs.theory import kinetic as kt
 
 TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
@@ -488,13 +491,10 @@ def test_neighbour_range_has_a_fifth_over_the_fluids_paths(tmp_path):
     tutorial's step). The channel of issue 15 at ten times the step, its
     particles started with the fluid's velocity, never above its largest
     at the cell centres: 3 r + 1.2 (4 U_max dt), to round-off."""
-    from cohesivehs.benchmark.speed import SPEED_HEIGHT
-    from cohesivehs.cases import channel
-    from cohesivehs.run import run_application
     dt0 = channel.derive(channel.parser().parse_args(
-        ["-H", repr(SPEED_HEIGHT), "-particles", "2000"]))["cloudDeltaT"]
+        ["-H", repr(speed.SPEED_HEIGHT), "-particles", "2000"]))["cloudDeltaT"]
     case = channel.channel_case(str(tmp_path / "channel"), 2000, "cohesiveHardSphere",
-                                steps=2, delta_t=10 * dt0, height=SPEED_HEIGHT)
+                                steps=2, delta_t=10 * dt0, height=speed.SPEED_HEIGHT)
     run_application(case["directory"], ["icoUncoupledKinematicParcelFoam"])
     log = open(os.path.join(case["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
     ranges = [float(r) for r in re.findall(r"cohesiveHardSphere: neighbour range (\S+) m", log)]
