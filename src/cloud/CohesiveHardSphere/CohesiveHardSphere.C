@@ -656,7 +656,7 @@ void Foam::CohesiveHardSphere<CloudType>::buildInteractionLists
 
     // Only the referral of particles is used from here on, which reads ril,
     // cellMap and the cells to distribute. The cell-pair and wall-face
-    // lists (a hundred MB at 17 cells' range on a 40 000-cell mesh) would
+    // lists (tens of MB at 14 cells' range on a 40 000-cell mesh) would
     // stay for the run, and freeing one alone gives little back: the build
     // made them cell by cell, interleaved (the lists are this model's own,
     // not const)
