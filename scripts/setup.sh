@@ -147,9 +147,13 @@ fi
 mkdir -p "$FOAM_USER_LIBBIN" "$FOAM_USER_APPBIN"
 # wmake's dependency files name every file a source read; after a checkout
 # that removed one of the project's headers wmake would stop with "No rule
-# to make target": the files that name one no longer there, and the links
-# to it, go (wmake makes the dependencies anew)
-find "$top/lnInclude" -xtype l -delete 2>/dev/null || true
+# to make target": the files that name one no longer there go (wmake makes
+# the dependencies anew), and so does an lnInclude with a dangling link
+# (wmake links it anew; deleting the links alone would leave the folder
+# newer than Make/files, and a moved header unlinked)
+if [ -n "$(find "$top/lnInclude" -xtype l -print -quit 2>/dev/null)" ]; then
+    rm -rf "$top/lnInclude"
+fi
 while IFS= read -r -d '' dep; do
     root=${dep%%/Make/*}
     while read -r f _; do
@@ -163,10 +167,12 @@ done < <(find "$top" -path "$top/.openfoam" -prune -o -path '*/Make/*' -name '*.
 say "building the library (wmake libso)"
 (cd "$top" && wmake -s libso) || die "building libcohesiveHardSphere.so failed"
 shopt -s nullglob
-# The applications, and the test applications of applications/test
-for app in "$top"/src/applications/*/Make "$top"/src/applications/test/*/Make; do
+# The applications, and the test applications of applications/test (in a
+# noLink folder: the library's lnInclude leaves their sources out)
+apps=$top/src/noLink/applications
+for app in "$apps"/*/Make "$apps"/test/*/Make; do
     app=${app%/Make}
-    name=${app#"$top"/src/applications/}
+    name=${app#"$apps"/}
     say "building $name"
     (cd "$app" && wmake -s) || die "building $name failed"
 done
