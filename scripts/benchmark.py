@@ -38,7 +38,6 @@ import os
 import shutil
 import sys
 
-from cohesivehs import TOP
 from cohesivehs.benchmark.accuracy import part_accuracy, part_accuracy_channel
 from cohesivehs.benchmark.calibrate import part_calibrate
 from cohesivehs.benchmark.core import SOLVER, calibrate, format_table
@@ -48,6 +47,7 @@ from cohesivehs.benchmark.stability import part_stability
 from cohesivehs.benchmark.table import part_table
 from cohesivehs.cases.models import E_SOFT
 from cohesivehs.materials import RESTITUTION
+from cohesivehs.paths import checkout
 
 FULL_SIZES = "2000,20000,200000"
 QUICK_SIZES = "2000,20000"
@@ -63,7 +63,7 @@ def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=_Help)
     p.add_argument("--quick", action="store_true",
                    help="fewer steps, sizes 2000 and 20000, fewer sweep points")
-    p.add_argument("--out", default=os.path.join(TOP, "validation", "results"),
+    p.add_argument("--out", default=os.path.join(checkout(), "validation", "results"),
                    help="where the CSV/PNG go (cases under OUT/cases)")
     p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy",
                                       "accuracy-channel", "stability",

@@ -40,7 +40,8 @@ esac
 export PATH LD_LIBRARY_PATH
 
 # The project's Python package (scripts/cohesivehs), for the commands that do
-# not live beside it (the channel tutorial's caseSetup.py)
+# not live beside it (the channel tutorial's caseSetup.py); `pip install -e .`
+# from the top (pyproject.toml) installs the same package into an environment
 case ":${PYTHONPATH:-}:" in
     *":$_chsTop/scripts:"*) ;;
     *) PYTHONPATH=$_chsTop/scripts${PYTHONPATH:+:$PYTHONPATH} ;;

@@ -25,10 +25,10 @@ import argparse
 import os
 import sys
 
-from cohesivehs import TOP
+from cohesivehs.paths import tutorial
 from cohesivehs.readers import CollisionsError, read_collisions
 
-DEFAULT_CASE = os.path.join(TOP, "tutorials", "channelAgglomeration", "particles")
+DEFAULT_CASE = os.path.join(tutorial("channelAgglomeration"), "particles")
 PAPER_FRACTION = 0.25
 
 

@@ -40,11 +40,11 @@ import sys
 
 import numpy as np
 
-from cohesivehs import TOP
 from cohesivehs.deposition import DEFAULT_WINDOW, deposition
+from cohesivehs.paths import tutorial
 from cohesivehs.readers import DepositionError
 
-DEFAULT_CASE = os.path.join(TOP, "tutorials", "channelAgglomeration", "particles")
+DEFAULT_CASE = os.path.join(tutorial("channelAgglomeration"), "particles")
 
 
 def summary(r):

@@ -29,10 +29,10 @@ import sys
 
 import numpy as np
 
-from cohesivehs import TOP
 from cohesivehs import readers
+from cohesivehs.paths import tutorial
 
-TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
+TUTORIAL = tutorial("twoParticleCollision")
 
 
 class Fig4Error(RuntimeError):

@@ -27,10 +27,10 @@ import sys
 
 import numpy as np
 
-from cohesivehs import TOP
+from cohesivehs.paths import tutorial
 from cohesivehs.readers import DEFAULT_SIZE, ParticlesError, snapshot
 
-DEFAULT_CASE = os.path.join(TOP, "tutorials", "channelAgglomeration", "particles")
+DEFAULT_CASE = os.path.join(tutorial("channelAgglomeration"), "particles")
 # Colours of the classes: primaries, then agglomerates of 2, 3-4, 5-8, >8.
 CLASSES = ((1, 1, "primary particles", "#4a7fb5"),
            (2, 2, "agglomerates of 2", "#e07b00"),

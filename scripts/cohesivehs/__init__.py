@@ -18,9 +18,7 @@ front ends of it; the tests under validation/ import it.
   channel (the tutorial's parameters, caseSetup.py; the benchmark's
   channel), pair (two spheres head-on), models (collisionModel blocks);
 - benchmark: core (calibration, runs, logs, tables) and one module a part:
-  calibrate, table, scaling, speed, accuracy, stability.
+  calibrate, table, scaling, speed, accuracy, stability;
+- paths: the package's templates (package data: templates/) and the
+  checkout's tutorials (checkout(), tutorial(name)).
 """
-import os
-
-# The repository's top folder (scripts/cohesivehs/..)
-TOP = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))

@@ -36,13 +36,14 @@ import sys
 
 import numpy as np
 
-from .. import TOP
 from ..foamfile import FOOTER, header, number, replace_one
 from ..materials import A, D, E, FRICTION, NU, RESTITUTION, RHO
+from ..paths import tutorial
 from ..run import run_application
 from .models import E_SOFT, soft_block, with_contact_counter
 
-CHANNEL = os.path.join(TOP, "tutorials", "channelAgglomeration")
+# The tutorial the channel starts from (in the checkout: paths.tutorial)
+TUTORIAL = "channelAgglomeration"
 
 # Mesh of the paper: 128 x 32 square cells, L = 4 H, one cell thick in z.
 N_CELLS_X = 128
@@ -411,7 +412,9 @@ def _write(path, text):
         fh.write(text)
 
 
-def main(argv=None, folder=CHANNEL):
+def main(argv=None, folder=None):
+    if folder is None:
+        folder = tutorial(TUTORIAL)
     p = parser()
     a = p.parse_args(argv)
     args = [] if a.restoreDefaults else list(argv if argv is not None else sys.argv[1:])
@@ -502,11 +505,12 @@ def channel_case(directory, n, model, cal=None, resolution=12, steps=20, delta_t
         v["youngsModulus"] = E_SOFT
     if os.path.exists(directory):
         shutil.rmtree(directory)
-    src = os.path.join(CHANNEL, "particles")
+    channel = tutorial(TUTORIAL)
+    src = os.path.join(channel, "particles")
     for part in ("constant", "system"):
         shutil.copytree(os.path.join(src, part), os.path.join(directory, part),
                         ignore=shutil.ignore_patterns("polyMesh"))
-    shutil.copy(os.path.join(CHANNEL, "flow", "system", "blockMeshDict"),
+    shutil.copy(os.path.join(channel, "flow", "system", "blockMeshDict"),
                 os.path.join(directory, "system"))
     with open(os.path.join(directory, "system", "caseParameters"), "w") as fh:
         fh.write(parameters_text(v, "benchmark.py: %d particles, %d cells along x"

@@ -1,8 +1,8 @@
 """Periodic 2-D hard-disk gas cases for icoUncoupledKinematicParcelFoam.
 
-make_case() copies the template validation/cases/hardDiskGas (a box that is
-cyclic in x and in y, one cell thick with empty front and back, no walls, no
-fluid force, g = 0) to a directory and writes N equal spheres in its
+make_case() copies the package's template templates/hardDiskGas (a box that
+is cyclic in x and in y, one cell thick with empty front and back, no walls,
+no fluid force, g = 0) to a directory and writes N equal spheres in its
 mid-plane: random non-overlapping positions (random sequential placement,
 overlaps checked with the periodic images) and random Maxwellian velocities
 in x-y (zero total momentum, no z velocity), one particle per parcel.
@@ -45,14 +45,14 @@ import shutil
 
 import numpy as np
 
-from .. import TOP
 from ..foamfile import FOOTER, exact, header, replace_entries, set_entries, vector
 from ..materials import D, E, RHO
+from ..paths import template
 from ..run import mpirun, run_application
 from .models import (E_SOFT, hard_coeffs, hertz_dmt_block, soft_block, use_cohesive_hard_sphere,
                      use_collision_model, with_contact_counter, with_young)
 
-TEMPLATE = os.path.join(TOP, "validation", "cases", "hardDiskGas")
+TEMPLATE = template("hardDiskGas")
 CLOUD = "kinematicCloud"
 
 
