@@ -1,25 +1,48 @@
 import os
 import sys
 
-# The project's package, scripts/cohesivehs, also when pytest runs outside
-# the shell of scripts/env.sh (which puts scripts/ on PYTHONPATH); pytest
-# itself finds the tests' helpers beside this file (reference_*.py)
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import pytest
 
-# The fast tier (`bash scripts/test.sh -m fast`, about a minute): the law
-# through the calculator, its inputs, the theory and the scheduler on its own;
-# tests that run an OpenFOAM case (test_cloud, test_parallel, ...) are in the
-# full suite only
-FAST_MODULES = {"test_law", "test_inputs", "test_hertz_dmt", "test_regime_map",
-                "test_setup", "test_single_contact", "test_scheduler", "test_walls"}
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# The project's package, scripts/cohesivehs, also when pytest runs outside
+# the shell of scripts/env.sh (which puts scripts/ on PYTHONPATH) and without
+# `pip install -e .`; and validation/ itself, whose package support/ holds
+# what the tiers share (the reference implementations reference_*.py and the
+# helpers of the tests of more than one tier)
+sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
+sys.path.insert(0, HERE)
+
+# The tiers, by folder, and the marker each folder's tests get:
+# - unit/ (fast; `bash scripts/test.sh -m fast`, about a minute): the law
+#   through the calculator, its inputs, the theory, the scheduler on its own,
+#   the set-up; no OpenFOAM case run;
+# - cloud/ (cloud): tests that run OpenFOAM cases, serially;
+# - parallel/ (mpi): tests that run decomposed cases (decomposePar, mpirun;
+#   `-m "not mpi"` leaves them out).
+# A test module belongs in one of them: a test elsewhere under validation/
+# stops the collection.
+TIERS = {"unit": "fast", "cloud": "cloud", "parallel": "mpi"}
 
 
 def pytest_configure(config):
-    config.addinivalue_line("markers", "fast: the calculator, law, theory and scheduler tests, "
-                            "no OpenFOAM case run (bash scripts/test.sh -m fast)")
+    config.addinivalue_line("markers", "fast: validation/unit: the calculator, law, theory, "
+                            "scheduler and set-up tests, no OpenFOAM case run "
+                            "(bash scripts/test.sh -m fast)")
+    config.addinivalue_line("markers", "cloud: validation/cloud: tests that run OpenFOAM cases "
+                            "serially")
+    config.addinivalue_line("markers", "mpi: validation/parallel: tests that run decomposed "
+                            "cases with mpirun (-m 'not mpi' leaves them out)")
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if item.module.__name__ in FAST_MODULES and "cloud" not in item.name:
-            item.add_marker("fast")
+        where = os.path.relpath(str(item.path), HERE)
+        if where == os.pardir or where.startswith(os.pardir + os.sep):
+            continue                                    # not a test of validation/
+        tier = where.split(os.sep)[0]
+        if tier not in TIERS:
+            raise pytest.UsageError(
+                "validation/%s: a test outside the tiers' folders (%s): move it into the "
+                "folder of its tier" % (where, ", ".join("validation/%s/" % t for t in TIERS)))
+        item.add_marker(TIERS[tier])

@@ -31,25 +31,14 @@ from cohesivehs import materials
 from cohesivehs.theory import contact as rc
 from cohesivehs.theory import hard_sphere as hs
 
-import reference_hertz_dmt as ref
-import reference_law
+from support import reference_hertz_dmt as ref
+from support import reference_law
+from support.hertz_dmt import NUMBER, PAIR, dmt, pair_types
 from test_law import (angular_momentum_before, angular_momentum_scale, assert_vec_close,
                       masses, momentum_after, random_pairs)
 
-PAIR = rc.Pair()
 E = PAIR.e
-NUMBER = r"([-\d.e+]+)"
-SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "scripts")
-
-
-def dmt(pair=PAIR, **changes):
-    c = pair.coeffs("hertzDMT")
-    for key, value in changes.items():
-        if key in ("A", "E", "nu", "Dc"):
-            c["hertzDMTCoeffs"][key] = value
-        else:
-            c[key] = value
-    return c
+SCRIPTS = os.path.join(os.path.dirname(__file__), "..", "..", "scripts")
 
 
 def head_on(v, pair=PAIR):
@@ -70,13 +59,6 @@ def construction(log):
                   r"interpolation error %s" % (NUMBER, NUMBER, NUMBER), log)
     assert m, log
     return tuple(float(g) for g in m.groups())
-
-
-def pair_types(log):
-    """(r*, mu, critical speed or None) of each reported pair type."""
-    return [(float(a), float(b), float(c) if c else None) for a, b, c in re.findall(
-        r"pair type r\* = %s m: Tabor parameter mu = %s"
-        r"(?:, critical normal approach speed %s m/s)?" % (NUMBER, NUMBER, NUMBER), log)]
 
 
 @pytest.fixture(scope="module")
@@ -324,28 +306,7 @@ def test_tabor_parameter_reported_once_per_pair_type_and_warned():
     assert hs.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu) == pytest.approx(1.02, abs=0.01)
 
 
-# ------------------------------------------------ the cloud, the regime map, the channel
-
-def test_the_cloud_takes_hertz_dmt(tmp_path):
-    """test_cloud.py's agglomerating gas with hertzDMT: the books kept, the
-    law built once, each pair type's Tabor parameter logged once."""
-    from cohesivehs.cases import gas as hdg
-    from test_cloud import D, assert_agglomeration_books, counters
-    u = 0.03
-    gas = hdg.make_case(str(tmp_path / "gas"), n=400, phi=0.25, u_scale=u, seed=3,
-                        coeffs=dmt(), delta_t=0.2 * D / u, end_time=100 * 0.2 * D / u,
-                        write_interval=25, omega_scale=1000)
-    hdg.run_case(gas["directory"])
-    dat = counters(gas["directory"])
-    assert dat[-1, 3] > 50 and dat[-1, 2] > 0         # it agglomerates and bounces
-    assert_agglomeration_books(gas, dat)
-    with open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")) as fh:
-        log = fh.read()
-    assert log.count("hertzDMT: alpha = ") == 1
-    radii = [t[0] for t in pair_types(log)]
-    assert len(radii) > 2 and len(set(radii)) == len(radii)
-
-
+# ------------------------------------ the regime map, the channel (the cloud: cloud/)
 
 def test_regime_map_takes_hertz_dmt(tmp_path, resolved_crit):
     png = tmp_path / "map.png"
@@ -362,7 +323,7 @@ def test_regime_map_takes_hertz_dmt(tmp_path, resolved_crit):
 
 
 def test_channel_takes_hertz_dmt(tmp_path):
-    from test_channel import case_setup, entries, expand, tutorial_copy
+    from support.channel import case_setup, entries, expand, tutorial_copy
     dest = tutorial_copy(tmp_path)
     assert case_setup(dest, "-quiet", "-cohesion", "hertzDMT", "-A", "2e-19").returncode == 0
     cloud = expand(dest / "particles", "constant/kinematicCloudProperties")

@@ -7,7 +7,7 @@ import sys
 
 from cohesivehs.theory import hard_sphere as hs
 
-SCRIPT = os.path.join(os.path.dirname(__file__), "..", "scripts", "regimeMap.py")
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "regimeMap.py")
 
 
 def test_regime_map_prints_critical_speed_and_draws(tmp_path):

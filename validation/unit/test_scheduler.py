@@ -24,7 +24,7 @@ import pytest
 from cohesivehs import calculator as cc
 from cohesivehs import foamfile, materials
 
-import reference_scheduler as ref
+from support import reference_scheduler as ref
 
 APP = "Test-stepCollisions"
 D = materials.D    # mean diameter [m]

@@ -18,7 +18,7 @@ from cohesivehs import calculator as cc
 from cohesivehs import materials
 from cohesivehs.theory import hard_sphere as hs
 
-import reference_law as ref
+from support import reference_law as ref
 
 PAPER = materials.PAPER_COEFFS
 S45 = math.sqrt(0.5)

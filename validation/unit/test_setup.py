@@ -3,7 +3,7 @@ Debian 12, before it changes anything."""
 import os
 import subprocess
 
-SETUP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts", "setup.sh")
+SETUP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "setup.sh")
 
 
 def run_on(tmp_path, text):

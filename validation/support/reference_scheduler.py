@@ -30,7 +30,7 @@ import math
 
 import numpy as np
 
-import reference_law
+from . import reference_law
 
 
 def contact_times(d, w, sigma):

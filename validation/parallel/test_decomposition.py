@@ -44,7 +44,7 @@ from cohesivehs import materials, readers
 from cohesivehs.cases import gas as hdg
 from cohesivehs.run import mpirun, run_application
 
-from test_cloud import D, assert_agglomeration_books, counters, set_entry
+from support.cloud import D, assert_agglomeration_books, counters, set_entry
 from test_parallel import assert_same_state, final_state
 
 SOLVER = "icoUncoupledKinematicParcelFoam"

@@ -1,8 +1,9 @@
 """The channel tutorial (tutorials/channelAgglomeration) and its scripts:
 caseSetup.py's options and the dictionaries it feeds,
 scripts/checkPoiseuille.py against an analytic profile, plotCollisions.py
-and plotParticles.py on made-up output, and the whole chain, short, one-way
-and two-way coupled.
+and plotParticles.py on made-up output, and the whole chain, short: the
+adhesive walls and two-way coupled (one-way and decomposed:
+parallel/test_channel_parallel.py).
 
 Tolerances: an analytic Poiseuille field written with 17 digits reads back
 to 1e-12; positions are compared with the exact separation d (1e-12
@@ -10,7 +11,6 @@ relative); the counters are integers and compare exactly.
 """
 import os
 import re
-import shutil
 import subprocess
 import sys
 
@@ -20,62 +20,11 @@ import pytest
 from cohesivehs import deposition, materials, readers
 from cohesivehs import poiseuille as cp
 
-TOP = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-CHANNEL = os.path.join(TOP, "tutorials", "channelAgglomeration")
+# reduced_channel: the module fixture (one run of the reduced chain)
+from support.channel import (D, N0, REDUCED, TOP, case_setup, check_books, entries,
+                             entries_text, expand, reduced_channel, tutorial_copy)
+
 SCRIPTS = os.path.join(TOP, "scripts")
-D = materials.D
-
-
-def tutorial_copy(tmp_path):
-    """A copy of the tutorial's input files (no run output)."""
-    dest = tmp_path / "channelAgglomeration"
-    patterns = shutil.ignore_patterns("log.*", "postProcessing", "polyMesh", "*.png",
-                                      "__pycache__")
-
-    def ignore(directory, names):
-        skip = set(patterns(directory, names))
-        for name in names:
-            try:
-                float(name)                       # a time directory
-                skip.add(name)
-            except ValueError:
-                pass
-        return skip
-
-    shutil.copytree(CHANNEL, dest, ignore=ignore)
-    return dest
-
-
-def case_setup(dest, *options):
-    return subprocess.run([sys.executable, str(dest / "caseSetup.py")] + list(options),
-                          capture_output=True, text=True)
-
-
-def expand(case, path):
-    """foamDictionary -expand of a case file, as text."""
-    proc = subprocess.run(["foamDictionary", "-case", str(case), "-expand",
-                           os.path.join(str(case), path)],
-                          capture_output=True, text=True, check=True)
-    return proc.stdout
-
-
-def entries_text(text, block):
-    """The text of the first sub-dictionary ``block`` in text."""
-    m = re.search(r"\b%s\s*\{" % block, text)
-    assert m, block
-    depth, i = 1, m.end()
-    while depth:
-        depth += {"{": 1, "}": -1}.get(text[i], 0)
-        i += 1
-    return text[m.end():i - 1]
-
-
-def entries(text, block):
-    """The 'key value;' entries of the first sub-dictionary ``block`` in text."""
-    body = entries_text(text, block)
-    while "{" in body:                              # its own entries only
-        body = re.sub(r"\w+\s*\{[^{}]*\}", " ", body)
-    return dict(re.findall(r"(\w+)\s+([^;{}]+);", body))
 
 
 # ------------------------------------------------------------- caseSetup.py
@@ -384,98 +333,6 @@ def test_snapshot_tells_agglomerates_from_primaries(tmp_path):
 
 
 # --------------------------------------------------------------- the chain
-
-N0 = 5000
-# The tutorial, reduced: flow to 0.06 s (0.1 H^2/nu, 1334 steps, developed to
-# 0.1%), 5000 particles for 1 ms (275 steps), written every 0.2 ms
-REDUCED = ["-flowEndTime", "0.06", "-particles", str(N0), "-endTime", "0.001",
-           "-writeInterval", "0.0002"]
-
-
-@pytest.fixture(scope="module")
-def reduced_channel(tmp_path_factory):
-    """A copy of the tutorial and its reduced one-way run: (copy, the run)."""
-    dest = tutorial_copy(tmp_path_factory.mktemp("reduced"))
-    proc = subprocess.run(["./Allrun"] + REDUCED, cwd=dest, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    return dest, proc
-
-
-def check_books(case, n0, proc):
-    """The particle run's invariants: particle mass conserved to 1e-12 and
-    the parcels N0 - agglomerations at every write (less the deposits, and
-    the mass in flight plus the deposited mass, when the walls deposit);
-    counters that never decrease, agglomerations never above collisions; no
-    particle lost or outside the channel; the printed totals (of the
-    figures) the run's own. Returns the counters and the write times."""
-    c = readers.read_collisions(case)
-    deposited = np.zeros_like(c["time"])
-    deposited_mass = np.zeros_like(c["time"])
-    for patch in ("top", "bottom"):
-        if patch + "Depositions" in c:
-            deposited += c[patch + "Depositions"]
-            deposited_mass += c[patch + "DepositedMass"]
-    books = np.column_stack([c["collisions"], c["bounces"], c["agglomerations"],
-                             c["repeats"], c["wallCollisions"]])
-    assert np.all(np.diff(books, axis=0) >= 0)
-    assert np.all(c["agglomerations"] <= c["collisions"])
-    assert c["collisions"][-1] > 20 and c["agglomerations"][-1] > 10
-    mass0 = n0 * materials.sphere_mass(D, materials.RHO)
-    L, H = 0.012, 0.003
-    times = readers.cloud_times(case)
-    assert len(times) >= 5
-    for name in times:
-        cloud = readers.read_cloud(case, name)
-        t = readers.time_value(name)
-        k = np.argmin(np.abs(c["time"] - t))
-        assert abs(c["time"][k] - t) < 1e-9
-        assert cloud["n"] == n0 - c["agglomerations"][k] - deposited[k] == c["parcels"][k]
-        mass = (cloud["rho"] * np.pi * cloud["d"] ** 3 / 6).sum()
-        assert abs((mass + deposited_mass[k]) / mass0 - 1) < 1e-12
-        x, r = cloud["positions"], cloud["d"] / 2
-        assert np.all((x[:, 0] >= 0) & (x[:, 0] <= L))
-        assert np.all((x[:, 1] >= r * (1 - 1e-9)) & (x[:, 1] <= H - r * (1 - 1e-9)))
-    assert ("collisions %d, agglomerations %d" % (c["collisions"][-1], c["agglomerations"][-1])
-            in proc.stdout)
-    return c, times
-
-
-def test_the_reduced_channel_runs_and_keeps_its_books(reduced_channel):
-    """The tutorial, reduced (REDUCED), and both figures. The developed flow
-    is Poiseuille's; the particle run keeps its books (check_books); the
-    figures are drawn. The particles decomposed on two processors give the
-    same counters and cloud. A further run keeps the flow."""
-    dest, proc = reduced_channel
-    assert "passed" in proc.stdout and "particles: 275 steps" in proc.stdout
-    flow = cp.check_poiseuille(str(dest / "flow"))
-    assert abs(flow["centreline_ratio"] / 1.5 - 1) < 0.01 and flow["passed"]
-
-    part = str(dest / "particles")
-    c, times = check_books(part, N0, proc)
-    assert (dest / "collisions.png").stat().st_size > 10000
-    assert (dest / "particles.png").stat().st_size > 10000
-
-    # Decomposed in two slabs (the cyclic ends join them as well): the same
-    # counters and, reconstructed, the same cloud
-    serial = {name: readers.read_cloud(part, name) for name in times}
-    proc = subprocess.run(["./Allrun"] + REDUCED + ["-np", "2"], cwd=dest,
-                          capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "developed before" in proc.stdout
-    c2 = readers.read_collisions(part)
-    for key in ("time", "collisions", "bounces", "agglomerations", "repeats", "parcels"):
-        np.testing.assert_array_equal(c2[key], c[key])
-    assert readers.cloud_times(part) == times
-    for name in times:
-        a, b = serial[name], readers.read_cloud(part, name)
-        rows = [np.column_stack([s["d"], s["positions"], s["U"]]) for s in (a, b)]
-        rows = [r[np.lexsort(r.T[::-1])] for r in rows]
-        np.testing.assert_allclose(rows[1], rows[0], rtol=1e-9, atol=1e-12)
-
-    proc = subprocess.run(["./Allrun"] + REDUCED[:2] + ["-particles", "20", "-endTime",
-                          "0.0001"], cwd=dest, capture_output=True, text=True)
-    assert proc.returncode == 0 and "developed before" in proc.stdout, proc.stdout
-
 
 def test_the_reduced_adhesive_channel_keeps_its_books(reduced_channel):
     """./Allrun -walls adhesive, reduced (REDUCED, from the same developed

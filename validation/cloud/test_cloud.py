@@ -1,7 +1,9 @@
 """collisionModel cohesiveHardSphere in OpenFOAM's cloud, case by case:
 the two-particle tutorial against the calculator, a periodic hard-disk gas
 against kinetic theory, agglomeration's bookkeeping, restarts, and the cases
-the model refuses. Decomposed runs: test_parallel.py.
+the model refuses. Decomposed runs: parallel/test_parallel.py (and
+parallel/test_cloud_parallel.py, the gathered positions serial and on four
+ranks).
 
 Tolerances: the tutorial's velocities and spins come from the same law in
 double precision, so they agree with the calculator to 1e-9 relative (and
@@ -22,39 +24,16 @@ import pytest
 
 from cohesivehs import calculator as cc
 from cohesivehs import foamfile, materials, readers
-from cohesivehs.benchmark import core as bm
 from cohesivehs.benchmark import speed
 from cohesivehs.cases import channel
 from cohesivehs.cases import gas as hdg
 from cohesivehs.run import run_application
 from cohesivehs.theory import kinetic as kt
 
-TOP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-TUTORIAL = os.path.join(TOP, "tutorials", "twoParticleCollision")
+from support.cloud import (D, TOP, TUTORIAL, agglomerating_gas, assert_agglomeration_books,
+                           counters, elastic_coeffs, gas_run, set_entry, spheres_of)
+
 S45 = math.sqrt(0.5)
-D = materials.D
-
-
-COLUMNS = ("time", "collisions", "bounces", "agglomerations", "repeats", "wallCollisions",
-           "parcels")
-
-
-def counters(case):
-    """collisions.dat of a case over all its start times, as plotCollisions
-    reads it: columns time, collisions, bounces, agglomerations, repeats,
-    wallCollisions, parcels."""
-    c = readers.read_collisions(case)
-    return np.column_stack([c[k] for k in COLUMNS])
-
-
-def set_entry(path, key, value):
-    foamfile.set_entries(path, {key: str(value)}, indented=True)
-
-
-def spheres_of(cloud):
-    """(origId order) U, omega of the parcels of a read cloud."""
-    order = np.argsort(cloud["origId"])
-    return cloud["U"][order], readers.angular_velocity(cloud)[order], cloud["positions"][order]
 
 
 # --------------------------------------------------------- two particles
@@ -113,25 +92,6 @@ def test_cyclic_pair_collides_as_the_direct_pair(fig4_cases):
 
 
 # ----------------------------------------------------- periodic disk gas
-
-def elastic_coeffs(e=1.0):
-    c = copy.deepcopy(materials.PAPER_COEFFS)
-    c.update(e=e, f=0.0, cohesion="none")
-    return c
-
-
-def gas_run(directory, coeffs, n=400, phi=0.2, u=0.05, dt_over=0.2, t_over=40, seed=1,
-            writes=4, ranks=1, **kw):
-    """A gas of n disks of 10 um, steps of dt_over d/u to t_over d/u, on
-    ranks processors."""
-    dt = dt_over * D / u
-    steps = int(round(t_over / dt_over))
-    gas = hdg.make_case(str(directory), n=n, phi=phi, u_scale=u, seed=seed, coeffs=coeffs,
-                        delta_t=dt, end_time=steps * dt,
-                        write_interval=max(1, steps // writes), **kw)
-    hdg.run_case(gas["directory"], ranks=ranks)
-    return gas
-
 
 def collision_frequency(gas):
     dat = counters(gas["directory"])
@@ -200,32 +160,6 @@ def test_collision_count_independent_of_time_step(tmp_path):
 
 
 # ----------------------------------------------------------- agglomeration
-
-def agglomerating_gas(directory, end_steps=100):
-    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
-    u = 0.03
-    dt = 0.2 * D / u
-    return hdg.make_case(str(directory), n=400, phi=0.25, u_scale=u, seed=3, coeffs=coeffs,
-                         delta_t=dt, end_time=end_steps * dt, write_interval=25,
-                         omega_scale=1000)
-
-
-def assert_agglomeration_books(gas, dat):
-    """At every write of the gas: its initial mass (1e-12), N0 -
-    agglomerations parcels as counted, one particle each, all in the box."""
-    m0 = gas["n"] * gas["mass"]
-    L = gas["L"]
-    for name in readers.cloud_times(gas["directory"]):
-        cloud = readers.read_cloud(gas["directory"], name)
-        t = readers.time_value(name)
-        row = dat[np.argmin(np.abs(dat[:, 0] - t))] if t > 0 else [0, 0, 0, 0, 0, 0, gas["n"]]
-        mass = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
-        assert mass == pytest.approx(m0, rel=1e-12)
-        assert len(cloud["d"]) == gas["n"] - row[3] == row[6]
-        assert np.all(cloud["nParticle"] == 1)
-        x = cloud["positions"]
-        assert np.all((x[:, :2] >= 0) & (x[:, :2] <= L))
-
 
 def test_agglomeration_conserves_mass_and_counts_parcels(tmp_path):
     gas = agglomerating_gas(tmp_path / "agg")
@@ -446,38 +380,6 @@ def test_dpmfoam_runs_the_model(tmp_path):
     assert "Selecting collision model cohesiveHardSphere" in proc.stdout
     dat = counters(str(case))
     assert len(dat) == 50 and np.all(dat[:, 6] == 24750 - dat[:, 3])
-
-
-@pytest.mark.parametrize("dims,ranks", [(2, 1), (3, 1), (3, 4)])
-def test_gathered_positions_are_openfoams_to_the_bit(tmp_path, dims, ranks):
-    """The model reads the parcels' positions from its own per-face table of
-    the tet decomposition (tetPositions), not particle::position(): with the
-    debug switch at 2 every gathered position is compared with OpenFOAM's,
-    bit for bit, and a difference stops the run. A dense gas between walls,
-    moving about a diameter a step, so that the parcels sit in every kind of
-    tet of the cells they cross (owner and neighbour sides of the faces),
-    serial and in four ranks (2 2 1), whose parcels cross the processor
-    patches."""
-    gas = hdg.make_case(str(tmp_path / "gas"), n=300 if dims == 2 else 200, phi=0.2,
-                        u_scale=0.5, seed=4, delta_t=2e-5, end_time=2e-4,
-                        write_interval=10, walls=True, dims=dims,
-                        coeffs=copy.deepcopy(materials.PAPER_COEFFS))
-    control = os.path.join(gas["directory"], "system", "controlDict")
-    with open(control, "a") as fh:
-        fh.write("\nDebugSwitches { cohesiveHardSphere 2; }\n" + bm.PROFILING)
-    hdg.run_case(gas["directory"], ranks=ranks, n=(2, 2, 1) if ranks > 1 else None)
-    log = open(os.path.join(gas["directory"], "log.icoUncoupledKinematicParcelFoam")).read()
-    assert "tetPositions gives" not in log
-    # the check ran, in every step: the switch's line, and OpenFOAM's
-    # profiling of the phases (the master's; the serial run has no scatter)
-    assert "cohesiveHardSphere: debug 2: every gathered position" in log
-    last = readers.cloud_times(gas["directory"])[-1]
-    root = os.path.join(gas["directory"], "processor0" if ranks > 1 else "")
-    profile = readers.read_profile(os.path.join(root, last, "uniform", "profiling"))
-    phases = ("gather", "refer", "events") + (("scatter",) if ranks > 1 else ()) + (
-        "apply", "counters")
-    assert {ph: calls for ph, (calls, _) in profile.items()} == {ph: 10 for ph in phases}
-    assert readers.read_collisions(gas["directory"])["collisions"][-1] > 50
 
 
 def test_neighbour_range_has_a_fifth_over_the_fluids_paths(tmp_path):

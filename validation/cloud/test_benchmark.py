@@ -42,7 +42,7 @@ from cohesivehs.theory import contact as rc
 from cohesivehs.theory import hard_sphere as hs
 from cohesivehs.theory import soft_sphere
 
-import reference_hertz_dmt as ref
+from support import reference_hertz_dmt as ref
 
 # calibrate() for E = 1e6 Pa, e = 0.9 and the channel's spheres (written in
 # validation/results/calibration.json by benchmark.py); not recomputed here,

@@ -48,7 +48,7 @@ from cohesivehs.cases import models
 from cohesivehs.theory import contact as rc
 from cohesivehs.theory import hard_sphere as hs
 
-import reference_hertz_dmt as ref
+from support import reference_hertz_dmt as ref
 
 PAIR = rc.Pair()                # 10 um quartz at 70 GPa, e = 0.9, A = 1e-19 J
 D, RHO = PAIR.d1, PAIR.rho1

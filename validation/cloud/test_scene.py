@@ -18,7 +18,7 @@ from cohesivehs import materials
 from cohesivehs.cases import gas as hdg
 from cohesivehs.theory import hard_sphere as hs
 
-from test_cloud import counters, set_entry
+from support.cloud import counters, set_entry
 
 SOLVER = "icoUncoupledKinematicParcelFoam"
 RHO_F, NU_F = 1.2, 1.5e-5          # the template's fluid

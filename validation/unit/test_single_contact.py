@@ -23,7 +23,7 @@ from cohesivehs.theory import contact as rc
 from cohesivehs.theory import hard_sphere as hs
 
 PAIR = rc.Pair()
-SCRIPT = os.path.join(os.path.dirname(__file__), "..", "scripts", "resolvedContact.py")
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "resolvedContact.py")
 
 
 @pytest.fixture(scope="module")

@@ -22,7 +22,7 @@ from cohesivehs import materials, readers
 from cohesivehs.cases import gas as hdg
 from cohesivehs.theory import kinetic as kt
 
-from test_cloud import (D, agglomerating_gas, assert_agglomeration_books, counters, elastic_coeffs, gas_run, set_entry)
+from support.cloud import (D, agglomerating_gas, assert_agglomeration_books, counters, elastic_coeffs, gas_run, set_entry)
 
 RANKS = 2
 

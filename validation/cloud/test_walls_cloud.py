@@ -1,0 +1,286 @@
+"""The particle-wall law (cohesiveHardSphereWallLaw) in the cloud, serial: a
+single particle on a wall giving the same rebound, spin, position and
+capture from 0.1 to 10 radii per step, the patch interactions refused,
+deposits over a restart and in a corner, a wall met after a deflection. The
+law through the calculator: unit/test_walls_law.py; decomposed:
+parallel/test_walls_parallel.py.
+
+Tolerances: the cloud runs against each other to 1e-9 of the speeds and of
+the box size.
+"""
+import copy
+import math
+import os
+import re
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+from cohesivehs import calculator as cc
+from cohesivehs import foamfile, materials, readers
+from cohesivehs.cases import gas as hdg
+
+from support.cloud import D, TUTORIAL, set_entry, spheres_of
+from support.walls import (DOWN, JNC, WALLS, assert_deposit_run, collisions_dat, deposit_gas,
+                           pair_coeffs, walls_with)
+
+
+# ------------------------------------------------------------------- cloud
+
+R1 = 7.5e-6           # particle 1 of the Fig. 4 box, 15 um
+
+
+def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardSphere"):
+    """The Fig. 4 box with particle 1 at (200, y0) um moving at U towards
+    the bottom wall, particle 2 at rest far away, the walls law on."""
+    shutil.copytree(os.path.join(TUTORIAL, "classic"), directory)
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    text = text.replace("U0              (0.07 0 0);", "U0              (%r %r 0);" % U)
+    text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
+    text = text.replace("cohesion             none;",
+                        "cohesion             none;\n        walls\n        {\n"
+                        + foamfile.foam_dict(walls, "            ") + "\n        }")
+    text = text.replace("patchInteractionModel standardWallInteraction;",
+                        "patchInteractionModel %s;" % interaction)
+    with open(props, "w") as fh:
+        fh.write(text)
+    for name, x in (("particle1Positions", (2e-4, y0, 2.5e-5)),
+                    ("particle2Positions", (8e-4, 4.5e-4, 2.5e-5))):
+        path = os.path.join(directory, "constant", name)
+        with open(path) as fh:
+            head = fh.read().split("1\n(")[0]
+        with open(path, "w") as fh:
+            fh.write(head + "1\n(\n(%r %r %r)\n)\n" % x)
+    control = os.path.join(directory, "system", "controlDict")
+    set_entry(control, "deltaT", repr(dt))
+    set_entry(control, "endTime", repr(end))
+    set_entry(control, "writeInterval", str(round(end / dt)))
+    return directory
+
+
+def run_case(directory):
+    subprocess.run(["./Allclean"], cwd=directory, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=directory, capture_output=True, text=True)
+    log = open(os.path.join(directory, "log.icoUncoupledKinematicParcelFoam")).read()
+    assert proc.returncode == 0, log[-3000:]
+    return log
+
+
+# Bounce (0.3 m/s, far above the critical speed, with slip) and capture
+# (1 cm/s, below 4.0 cm/s) of particle 1, touching 25 radii of normal
+# travel after its injection
+SCENES = {"bounce": ((0.1, -0.3), 0.3, 2e-3), "capture": ((0.01, -0.01), 0.01, 3e-2)}
+
+
+@pytest.mark.parametrize("scene", sorted(SCENES))
+def test_cloud_wall_hit_is_independent_of_the_step(tmp_path, scene):
+    """From 0.1 to 10 radii per step (normal displacement), the cloud
+    meets the wall at the true contact time with the same law: the same
+    velocity, spin, position and capture at the end, to 1e-9, and the
+    velocity and spin the calculator gives (the model undoes v1912's
+    second move of a parcel in its injection step, so the parcel has
+    travelled the run's time)."""
+    U, un, end = SCENES[scene]
+    t_contact = 25 * R1 / un
+    y0 = R1 + un * t_contact
+    ends = []
+    for k in (0.1, 1, 4, 10):
+        dt = k * R1 / un
+        case = wall_case(str(tmp_path / ("k%g" % k)), U, y0, dt, end)
+        run_case(case)
+        Us, omegas, xs = spheres_of(readers.read_cloud(case, "%g" % end))
+        dat = collisions_dat(case)
+        ends.append((Us[0], omegas[0], xs[0], dat["wallCollisions"],
+                     dat["wallCaptures"]))
+    speed = math.hypot(*U)
+    for Uk, wk, xk, nk, ck in ends[1:]:
+        np.testing.assert_allclose(Uk, ends[0][0], rtol=0, atol=1e-9 * speed)
+        np.testing.assert_allclose(wk, ends[0][1], rtol=0, atol=1e-9 * speed / R1)
+        np.testing.assert_allclose(xk, ends[0][2], rtol=0, atol=1e-9 * 1e-3)
+        assert (nk, ck) == ends[0][3:]
+    assert ends[0][3] == 1 and ends[0][4] == (scene == "capture")
+    law = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, (U[0], U[1], 0))])[0]
+    np.testing.assert_allclose(ends[0][0], law["U"], rtol=0, atol=1e-12 * speed)
+    np.testing.assert_allclose(ends[0][1], law["omega"], rtol=0, atol=1e-12 * speed / R1)
+    # Where the law left it: from the contact point along its new path
+    x_contact = np.array([2e-4 + U[0] * t_contact, R1, 2.5e-5])
+    np.testing.assert_allclose(ends[0][2], x_contact + law["U"] * (end - t_contact),
+                               rtol=0, atol=1e-12)
+
+
+def test_cloud_refuses_a_patch_interaction_of_its_own_law(tmp_path):
+    case = wall_case(str(tmp_path / "std"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
+                     interaction="standardWallInteraction")
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    assert "FOAM FATAL IO ERROR" in log
+    assert "patchInteractionModel = standardWallInteraction" in log
+    assert "use patchInteractionModel cohesiveHardSphere" in log
+
+
+def test_cloud_refuses_an_override_of_no_wall_patch(tmp_path):
+    case = wall_case(str(tmp_path / "typo"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
+                     walls=walls_with(patches={"wals": {"e": 0.5}}))
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    assert "Bad entry 'wals'" in log and "the wall patches are" in log
+
+
+# ---------------------------------------------------------------- deposits
+
+def test_cloud_deposits_survive_a_restart(tmp_path):
+    """Stopped at 4 ms (A deposited, C not yet) and restarted: C still
+    deposits onto A's deposit, and the run ends as an unbroken one."""
+    steps, dt = 14, 0.5e-3
+    gas = deposit_gas(tmp_path / "restart", steps, dt)
+    control = os.path.join(gas["directory"], "system", "controlDict")
+    set_entry(control, "endTime", repr(8 * dt))
+    hdg.run_case(gas["directory"])
+    set_entry(control, "endTime", repr(steps * dt))
+    set_entry(control, "startFrom", "latestTime")
+    subprocess.run(["icoUncoupledKinematicParcelFoam", "-case", gas["directory"]],
+                   check=True, capture_output=True)
+    assert_deposit_run(gas, steps * dt)
+
+
+# ------------------------------------------------- a deposit in a corner
+
+EPS = 1e-4 * D / 2    # the corner deposits' gap to the left wall [m]
+T_CA, T_CB, T_CC, T_CD = 2.6e-3, 2.9e-3, 4.2e-3, 4.6e-3
+
+
+def corner_gas(directory, steps, dt):
+    """Four spheres of 10 um in a closed 2-D box (walls on all four
+    sides), adhesive walls with deposition on, the pair law as
+    deposit_gas's. A falls at 1 cm/s into the corner of the bottom and left
+    walls, EPS from the left wall, and deposits on the bottom at 2.6 ms; B
+    falls onto A at 1 cm/s and deposits on it at 2.9 ms: a column of two
+    deposits on one wall touching the other. C comes in at 45 degrees
+    (0.1 m/s), meets the bottom wall beside A at 4.2 ms (above the wall's
+    critical speed: it bounces) and is thrown back into A's deposit; D comes
+    in at 6 cm/s, meets B's deposit at its upper right at 4.6 ms and is
+    thrown up against the left wall, slowly (the wall captures it). All
+    within steps of 0.5 ms, none at their ends."""
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs.update(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": JNC})
+    coeffs["walls"] = walls_with(deposition="on")
+    gas = hdg.make_case(str(directory), n=4, phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls="box", cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    z = gas["positions"][0, 2]
+    r = D / 2
+    s45 = math.sqrt(0.5)
+    xa = r + EPS
+    c_touch = np.array([3.2 * r, r])                  # C's centre on the bottom wall
+    uc = 0.1 * np.array([-s45, -s45])
+    d_touch = np.array([xa + r, 3 * r + math.sqrt(3) * r])   # on B, 60 degrees up
+    ud = np.array([-0.06, -0.015])
+    x = np.array([[xa, r + 0.01 * T_CA], [xa, 3 * r + 0.01 * T_CB],
+                  c_touch - uc * T_CC, d_touch - ud * T_CD])
+    U = np.array([[0, -0.01], [0, -0.01], uc, ud])
+    hdg.write_cloud(gas["directory"], np.column_stack([x, np.full(4, z)]),
+                    np.column_stack([U, np.zeros(4)]), D, gas["density"])
+    gas["expected_deposits"] = np.array([[T_CA, xa, r, z], [T_CB, xa, 3 * r, z]])
+    return gas
+
+
+def output_deposits(directory, time):
+    """The deposits' centres (k, 3) and patches in the cloud's output
+    properties at ``time``."""
+    path = os.path.join(directory, time, "uniform", "lagrangian", "kinematicCloud",
+                        "kinematicCloudOutputProperties")
+    text = open(path).read()
+    m = re.search(r"depositPositions\s+\d+\s*\((.*?)\)\s*;", text, re.S)
+    x = np.array(m.group(1).replace("(", " ").replace(")", " ").split(), float)
+    patches = re.search(r"depositPatches\s+\d+\s*\(([^)]*)\)", text).group(1).split()
+    return x.reshape(-1, 3), patches
+
+
+def test_cloud_deposit_in_a_corner(tmp_path):
+    """corner_gas, every step written: A and B deposit where and when they
+    touched, a column on the bottom wall touching the left one; C bounces
+    off the bottom wall and off A's deposit and stays in flight, moving
+    away; D, thrown off B's deposit, is captured by the left wall, a
+    deposit of that patch. At every write no particle in flight is in a
+    wall or in a deposit, the deposits are where they were fixed (the
+    output properties hold deposits.dat's numbers), each touches a wall or
+    an earlier deposit and none overlaps another, and the books hold: in
+    flight plus deposited is the four particles, their mass to 1e-12."""
+    steps, dt = 14, 0.5e-3
+    gas = corner_gas(tmp_path / "corner", steps, dt)
+    hdg.run_case(gas["directory"])
+    L, r, m = gas["L"], D / 2, gas["mass"]
+    dep = readers.read_deposits(gas["directory"])
+    assert list(dep["patch"]) == ["bottom", "bottom", "left"]
+    np.testing.assert_allclose(dep["time"][:2], gas["expected_deposits"][:, 0], rtol=1e-9)
+    np.testing.assert_allclose(dep["x"][:2], gas["expected_deposits"][:, 1:], rtol=0,
+                               atol=1e-9 * L)
+    # D on the left wall, above B
+    assert abs(dep["x"][2, 0] - r) < 1e-9 * r and dep["x"][2, 1] > 5 * r
+    for k, x in enumerate(dep["x"]):
+        gap = min(x[0], x[1], L - x[0], L - x[1]) - r
+        between = np.linalg.norm(dep["x"][:k] - x, axis=1) - 2 * r
+        assert abs(gap) < 1e-9 * r or np.any(np.abs(between) < 1e-9 * r), k
+        others = np.delete(np.linalg.norm(dep["x"] - x, axis=1), k)
+        assert np.all(others >= 2 * r * (1 - 1e-9))
+    dat = collisions_dat(gas["directory"])
+    assert dat["bottomDepositions"] == 2 and dat["leftDepositions"] == 1
+    assert dat["wallCollisions"] == 3 and dat["wallCaptures"] == 2
+    # A and C on the bottom wall, D on the left one
+    assert (dat["bottomWallCollisions"], dat["leftWallCollisions"]) == (2, 1)
+    assert dat["topWallCollisions"] == dat["rightWallCollisions"] == 0
+    times = readers.cloud_times(gas["directory"])
+    assert len(times) == steps + 1
+    for name in times[1:]:
+        t = float(name)
+        cloud = readers.read_cloud(gas["directory"], name)
+        fixed = dep["time"] <= t + 1e-12
+        x_out, patches = output_deposits(gas["directory"], name)
+        np.testing.assert_array_equal(x_out, dep["x"][fixed])
+        assert patches == list(dep["patch"][fixed])
+        assert cloud["n"] + fixed.sum() == 4
+        in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
+        assert abs(in_flight + m * fixed.sum() - 4 * m) <= 1e-12 * 4 * m
+        for x in cloud["positions"]:
+            assert min(x[0], x[1], L - x[0], L - x[1]) >= r * (1 - 1e-9), (name, x)
+            assert np.all(np.linalg.norm(dep["x"][fixed] - x, axis=1) >= 2 * r * (1 - 1e-9))
+    cloud = readers.read_cloud(gas["directory"], times[-1])
+    # C, left in flight, moving away from the corner
+    assert cloud["n"] == 1 and cloud["U"][0, 0] > 0 and cloud["U"][0, 1] > 0
+
+
+def test_cloud_wall_met_after_a_deflection_several_cells_away(tmp_path):
+    """A sphere far from the wall (its straight path ends six cells above
+    it) is knocked towards it by another within the step and meets it
+    before the step ends: each cell's wall faces must reach as far as a
+    sphere travels in a step (here five cells' reach would lose the hit).
+    One wall collision, on the bottom, and the sphere back above it,
+    rising."""
+    v = 0.1
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    gas = hdg.make_case(str(tmp_path / "gas"), n=2, phi=4.4e-4, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=57 * D / v, end_time=57 * D / v,
+                        write_interval=1, walls=True, cells=30)
+    L, z = gas["L"], gas["positions"][0, 2]
+    assert L / 30 == pytest.approx(2 * D, rel=0.01)
+    # A along y = 11.5 D meets B at rest at (10 D, 12 D) off-centre, a
+    # tenth of the step in: it leaves downwards at a quarter of v, and meets
+    # the wall at 0.94 of the step
+    x = np.array([[D, 11.5 * D, z], [10 * D, 12 * D, z]])
+    U = np.array([[v, 0, 0], [0, 0, 0]])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    hdg.run_case(gas["directory"])
+    dat = collisions_dat(gas["directory"])
+    assert dat["collisions"] == 1
+    assert dat["wallCollisions"] == dat["bottomWallCollisions"] == 1
+    cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
+    low = np.argmin(cloud["positions"][:, 1])
+    assert cloud["U"][low, 1] > 0 and cloud["positions"][low, 1] > D / 2

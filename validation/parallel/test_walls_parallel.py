@@ -1,0 +1,92 @@
+"""The particle-wall law (cohesiveHardSphereWallLaw) in the cloud,
+decomposed against serial: the rough walls' tilts drawn alike, deposits on
+the processor boundary in two and in four ranks. Serial:
+cloud/test_walls_cloud.py.
+"""
+import copy
+import os
+
+import numpy as np
+
+from cohesivehs import materials, readers
+from cohesivehs.cases import gas as hdg
+
+from support.cloud import D, set_entry
+from support.walls import assert_deposit_run, collisions_dat, deposit_gas, walls_with
+from test_decomposition import assert_books
+from test_parallel import assert_same_state, final_state
+
+
+# ------------------------------------------------------------- rough walls
+
+def rough_wall_gas(directory, steps, dt):
+    """Six spheres of 10 um on both sides of x = L/2 (where simple (2 1 1)
+    cuts the box), moving at 3 to 6 cm/s towards the walls at y = 0 and
+    y = L (cyclic in x) at assorted angles, apart: rough (5 deg), adhesive,
+    frictional walls; about the critical speed, so that some bounce and
+    some are captured. They never meet: two held by a wall would make an
+    agglomerate whose centre of mass is less than its radius from it."""
+    spheres = [(-150e-6, 30e-6, 0.03, -0.04), (-60e-6, 20e-6, 0.02, -0.05),
+               (80e-6, 25e-6, 0.01, -0.06), (160e-6, 40e-6, 0.03, -0.03),
+               (-100e-6, -30e-6, 0.02, 0.05), (120e-6, -25e-6, -0.01, 0.04)]
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs["walls"] = walls_with(roughness=5, seed="3")
+    gas = hdg.make_case(str(directory), n=len(spheres), phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls=True, cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    L, z = gas["L"], gas["positions"][0, 2]
+    s = np.asarray(spheres, float)
+    x = np.column_stack([s[:, 0] + 0.5 * L, s[:, 1] % L, np.full(len(s), z)])
+    U = np.column_stack([s[:, 2], s[:, 3], np.zeros(len(s))])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    return gas
+
+
+def test_cloud_rough_walls_decomposed_as_serial(tmp_path):
+    """The rough walls draw the same tilts decomposed as in serial (the
+    master draws them in the serial event order): the final spheres equal
+    to 1e-9 (test_parallel's assert_same_state), the wall collisions and
+    captures counted alike, none through a wall; and the walls are rough
+    (the same case smooth ends elsewhere)."""
+    steps, dt = 6, 0.5e-3
+    serial = rough_wall_gas(tmp_path / "serial", steps, dt)
+    hdg.run_case(serial["directory"])
+    decomposed = rough_wall_gas(tmp_path / "decomposed", steps, dt)
+    hdg.run_case(decomposed["directory"], ranks=2, n=(2, 1, 1))
+    ends = []
+    for gas in (serial, decomposed):
+        assert_books(gas, steps=steps)
+        ends.append(collisions_dat(gas["directory"]))
+    assert ends[0]["wallCollisions"] >= 6 and ends[0]["wallCaptures"] >= 1
+    assert ends[0] == ends[1]
+    a = final_state(serial)
+    assert_same_state(a, final_state(decomposed), serial["L"])
+    smooth = rough_wall_gas(tmp_path / "smooth", steps, dt)
+    set_entry(os.path.join(smooth["directory"], "constant", "kinematicCloudProperties"),
+              "roughness", "0")
+    hdg.run_case(smooth["directory"])
+    assert np.abs(final_state(smooth)[:, 3:5] - a[:, 3:5]).max() > 1e-4
+
+
+# ---------------------------------------------------------------- deposits
+
+def test_cloud_deposits_grow_and_never_move(tmp_path):
+    """A deposits on the wall where it touched; B bounces off the deposit
+    as off an immovable sphere; C deposits onto it; the list and the
+    counters per patch; serial, and decomposed with A's deposit on the
+    processor boundary, in two and in four (two of them empty), alike."""
+    steps, dt = 14, 0.5e-3
+    serial = deposit_gas(tmp_path / "serial", steps, dt)
+    hdg.run_case(serial["directory"])
+    assert_deposit_run(serial, steps * dt)
+    a = readers.read_deposits(serial["directory"])
+    for ranks, n in ((2, (2, 1, 1)), (4, (2, 2, 1))):
+        decomposed = deposit_gas(tmp_path / ("decomposed%d" % ranks), steps, dt)
+        hdg.run_case(decomposed["directory"], ranks=ranks, n=n)
+        assert_deposit_run(decomposed, steps * dt)
+        b = readers.read_deposits(decomposed["directory"])
+        assert list(a["patch"]) == list(b["patch"])
+        for key in ("time", "x", "d"):
+            np.testing.assert_allclose(b[key], a[key], rtol=1e-12)

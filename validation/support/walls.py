@@ -1,0 +1,114 @@
+"""The wall law's helpers that tests of several tiers use (from
+test_walls.py): the walls' coefficients and their variants, the last
+counters of a case, and the deposit scene (deposit_gas) with its checks,
+run serially (cloud/test_walls_cloud.py) and decomposed
+(parallel/test_walls_parallel.py).
+"""
+import copy
+import math
+import os
+
+import numpy as np
+
+from cohesivehs import materials, readers
+from cohesivehs.cases import gas as hdg
+
+from .cloud import D, set_entry
+
+
+WALLS = materials.WALL_COEFFS
+MATERIAL = materials.PARTICLE_MATERIAL
+DOWN = (0.0, -1.0, 0.0)     # outward normal of a wall below
+
+
+def pair_coeffs(walls=WALLS, **changes):
+    c = copy.deepcopy(materials.PAPER_COEFFS)
+    c.update(changes)
+    c["walls"] = copy.deepcopy(walls)
+    return c
+
+
+def walls_with(**changes):
+    w = copy.deepcopy(WALLS)
+    for key, value in changes.items():
+        if key in ("A", "E", "nu", "Dc", "Ct"):
+            w["hamakerContactCoeffs"][key] = value
+        elif key == "Jnc":
+            w.setdefault("constantImpulseCoeffs", {})["Jnc"] = value
+        else:
+            w[key] = value
+    return w
+
+
+def collisions_dat(directory):
+    """The last row of collisions.dat (of the latest start time) as a dict
+    by column name."""
+    base = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere")
+    base = os.path.join(base, max(os.listdir(base), key=float))
+    lines = open(os.path.join(base, "collisions.dat")).read().splitlines()
+    names = [l for l in lines if l.startswith("#")][-1][1:].split()
+    return dict(zip(names, map(float, lines[-1].split())))
+
+
+# ---------------------------------------------------------------- deposits
+
+JNC = 3e-14     # the pair's constant cohesive impulse, on deposits too
+T_A, T_B, T_C = 2.6e-3, 3.55e-3, 5.3e-3
+
+
+def deposit_gas(directory, steps, dt, x0=None):
+    """Three spheres of 10 um over the bottom wall of a box with walls at
+    y = 0 and L, adhesive with deposition on (the pair law: constantImpulse
+    Jnc = 3e-14 N s, e 0.9): A falls at 1 cm/s and deposits at t = 2.6 ms;
+    B falls onto A's deposit head-on at 7 cm/s and bounces at 3.55 ms; C
+    meets it at 45 degrees at 1 cm/s at 5.3 ms and deposits onto it (all
+    within steps of 0.5 ms, none at their ends). x0:
+    where A touches (default the box's middle, the processor boundary of
+    simple (2 1 1))."""
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs.update(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": JNC})
+    coeffs["walls"] = walls_with(deposition="on")
+    gas = hdg.make_case(str(directory), n=3, phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=coeffs, delta_t=dt, end_time=steps * dt, write_interval=1,
+                        walls=True, cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    L, z = gas["L"], gas["positions"][0, 2]
+    x0 = 0.5 * L + 1e-6 if x0 is None else x0
+    r = D / 2
+    s45 = math.sqrt(0.5)
+    contact_c = np.array([x0 + D * s45, r + D * s45])
+    c0 = contact_c + 0.01 * T_C * s45
+    x = np.array([[x0, r + 0.01 * T_A, z], [x0, 3 * r + 0.07 * T_B, z],
+                  [c0[0], c0[1], z]])
+    U = np.array([[0, -0.01, 0], [0, -0.07, 0], [-0.01 * s45, -0.01 * s45, 0]])
+    hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
+    gas["expected_deposits"] = np.array([[T_A, x0, r, z], [T_C, contact_c[0], contact_c[1], z]])
+    return gas
+
+
+def assert_deposit_run(gas, end):
+    """Two deposits where and when they touched, on the bottom wall (C on
+    A), B bounced off A at e 0.9 less Jnc/m, and the books: in flight plus
+    deposited = initial."""
+    dep = readers.read_deposits(gas["directory"])
+    assert list(dep["patch"]) == ["bottom", "bottom"]
+    np.testing.assert_allclose(dep["time"], gas["expected_deposits"][:, 0], rtol=1e-9)
+    np.testing.assert_allclose(dep["x"], gas["expected_deposits"][:, 1:], rtol=0,
+                               atol=1e-9 * gas["L"])
+    np.testing.assert_allclose(dep["d"], D, rtol=1e-14)
+    cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
+    assert len(cloud["d"]) == 1
+    m = gas["mass"]
+    uB = 0.9 * 0.07 - JNC / m
+    np.testing.assert_allclose(cloud["U"][0], [0, uB, 0], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(cloud["positions"][0, 1], 3 * D / 2 + uB * (end - T_B),
+                               rtol=0, atol=1e-9 * gas["L"])
+    dat = collisions_dat(gas["directory"])
+    assert dat["bottomDepositions"] == 2 and dat["topDepositions"] == 0
+    assert dat["parcels"] == 1 and dat["wallCaptures"] == 1
+    # A's alone: the others meet deposits; per patch too (over a restart)
+    assert dat["wallCollisions"] == dat["bottomWallCollisions"] == 1
+    assert dat["topWallCollisions"] == 0
+    in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
+    assert abs(in_flight + dat["bottomDepositedMass"] - 3 * m) <= 1e-12 * 3 * m
