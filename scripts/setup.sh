@@ -150,9 +150,13 @@ mkdir -p "$FOAM_USER_LIBBIN" "$FOAM_USER_APPBIN"
 # to make target": the files that name one no longer there go (wmake makes
 # the dependencies anew), and so does an lnInclude with a dangling link
 # (wmake links it anew; deleting the links alone would leave the folder
-# newer than Make/files, and a moved header unlinked)
+# newer than Make/files, and a moved header unlinked), with the library's
+# dependency files: one made while a header was missing from lnInclude
+# leaves it out for good, and its sources would not be rebuilt when it
+# changes
 if [ -n "$(find "$top/lnInclude" -xtype l -print -quit 2>/dev/null)" ]; then
     rm -rf "$top/lnInclude"
+    find "$top/Make" "$top/src" -path '*/Make/*' -name '*.dep' -delete 2>/dev/null || true
 fi
 while IFS= read -r -d '' dep; do
     root=${dep%%/Make/*}

@@ -1,7 +1,7 @@
 """The paper's particles and coefficients (Kosinski & Hoffmann 2010,
 Section 7: 10 um quartz spheres, e = 0.9, f = 0.15, A = 1e-19 J), the
 steel walls the tests use, and the effective quantities of a pair
-(src/collisionLaw/model.md): m*, r*, E*.
+(src/core/collisionLaw/model.md): m*, r*, E*.
 """
 import math
 

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A Python implementation of hertzDMT's reduced resolved contact, written
-from its equations (src/cohesionModels/hertzDMT/hertzDMT.H), to check the
+from its equations (src/core/cohesionModels/hertzDMT/hertzDMT.H), to check the
 C++ law's damping, critical speed and table to their own accuracy. It
 shares nothing with the C++ code; of the package only E* (materials).
 

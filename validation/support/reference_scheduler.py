@@ -1,5 +1,5 @@
 """A brute-force, event-driven reference of one step of the hard-sphere
-scheduler (src/cloud/stepCollisions), written from its stated rules rather
+scheduler (src/core/scheduler/stepCollisions), written from its stated rules rather
 than from its code, so that the two check each other:
 
 - each sphere moves in a straight line from its start-of-step position;

@@ -8,7 +8,7 @@ separation:
     m* delta'' = -k delta^(3/2) - eta delta^(1/4) delta' + F_pull
 
 with Hertz's k = (4/3) E* sqrt(r*), E* = E/(2(1 - nu^2)) and r*, m* as in the
-law (src/collisionLaw/model.md); the Tsuji-type damping eta = alpha sqrt(m* k), alpha
+law (src/core/collisionLaw/model.md); the Tsuji-type damping eta = alpha sqrt(m* k), alpha
 tuned so that without adhesion the restitution is the dry e (speed independent
 for this damping); and a DMT-style adhesion, the constant pull-off force
 F_pull = A r*/(6 Dc^2) that hamakerContact applies, acting while in contact.

@@ -1,4 +1,4 @@
-"""Closed forms of the cohesive hard-sphere law (src/collisionLaw/model.md)
+"""Closed forms of the cohesive hard-sphere law (src/core/collisionLaw/model.md)
 that scripts and tests compare the calculator with: the critical sticking
 speeds of hamakerContact, pair and wall, and hertzDMT's Tabor parameter.
 """
