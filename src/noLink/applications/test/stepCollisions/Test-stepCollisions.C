@@ -89,7 +89,7 @@ public:
     :
         walls_(walls),
         all_(identity(walls.size())),
-        planes_(stepCollisions::groupWalls(walls, all_)),
+        planes_(stepWalls::groupWalls(walls, all_)),
         near_()
     {}
 

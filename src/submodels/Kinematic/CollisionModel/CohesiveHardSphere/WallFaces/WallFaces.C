@@ -217,7 +217,7 @@ void Foam::WallFaces<CloudType>::distribute
             forAll(procCellWalls, celli)
             {
                 planes[celli] =
-                    stepCollisions::groupWalls(walls_, procCellWalls[celli]);
+                    stepWalls::groupWalls(walls_, procCellWalls[celli]);
             }
         }
     }
