@@ -11,10 +11,24 @@ Namespace
 Description
     Reading of model coefficients that checks every value against its
     allowed range and stops with a FatalIOError naming the keyword, the
-    value found and the range. Nothing is clamped.
+    value found and the range. Nothing is clamped. Keywords are looked up
+    literally, in the dictionary given (no patterns, no parent
+    dictionaries).
+
+Usage
+    \verbatim
+    using namespace coeffReaders;
+    checkKeys(dict, {"A", "nu", "Dc"});
+    const scalar A = getScalar(dict, "A", atLeast(0));
+    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
+    const scalar Dc = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
+    \endverbatim
 
 SourceFiles
     coeffReaders.C
+
+See also
+    doc/dictionary.md (the errors)
 
 \*---------------------------------------------------------------------------*/
 

@@ -12,7 +12,8 @@ Description
     The collision law of Kosinski & Hoffmann, "An extension of the
     hard-sphere particle-particle collision model to study agglomeration",
     Chem. Eng. Sci. 65 (2010) 3231-3239: impulse arithmetic on two spheres
-    in contact, and nothing of clouds.
+    in contact, and nothing of clouds. Its equations, and the readings of
+    the paper settled here, are stated in src/core/collisionLaw/model.md.
 
     Particle 1 receives the impulse J = Jn n + Jt t, particle 2 receives -J;
     n points from 1 to 2 and G0 = v1 - v2, so the pair approaches when
@@ -38,7 +39,8 @@ Description
     the pair is agglomerated (only friction-free sliding gets there).
     With agglomeration off every collision is one exchange and bounces.
 
-    Usage, in the cohesiveHardSphereCoeffs dictionary:
+Usage
+    In the cohesiveHardSphereCoeffs dictionary:
     \verbatim
     e                    0.9;       // normal restitution [-], in [0, 1]
     f                    0.15;      // dynamic friction coefficient [-], >= 0
@@ -50,9 +52,26 @@ Description
     hertzDMTCoeffs { A 1e-19; E 7e10; nu 0.16; Dc 2e-10; }
     constantImpulseCoeffs { Jnc 1e-14; }
     \endverbatim
+    A caller, with coeffs that dictionary:
+    \verbatim
+    const cohesiveHardSphereLaw law(coeffs);
+    const cohesiveHardSphereLaw::sphere p1{m1, r1, x1, U1, omega1};
+    const cohesiveHardSphereLaw::sphere p2{m2, r2, x2, U2, omega2};
+    const cohesiveHardSphereLaw::outcome o = law.collide(p1, p2);
+    // p1, p2 touching and approaching; o.agglomerated: o.agglomerate
+    // replaces both, else o.p1, o.p2 after the bounce
+    \endverbatim
 
 SourceFiles
     cohesiveHardSphereLaw.C
+
+See also
+    Foam::cohesionModel
+    Foam::cohesiveHardSphereWallLaw
+    Foam::CohesiveHardSphere
+    src/core/collisionLaw/model.md
+    doc/law.md
+    doc/dictionary.md
 
 \*---------------------------------------------------------------------------*/
 

@@ -12,8 +12,9 @@ Description
     The particle-wall collision by the impulse equations of Kosinski &
     Hoffmann (2010), with the wall a body of infinite mass and radius at
     rest: m* = m, r* = r, G0 = U (cohesiveHardSphereLaw's arithmetic with
-    the wall's coefficients). n is the wall's outward unit normal, from the
-    particle to the wall, so the particle approaches when n.U > 0:
+    the wall's coefficients; the equations in src/core/collisionLaw/model.md,
+    its walls beyond the paper). n is the wall's outward unit normal, from
+    the particle to the wall, so the particle approaches when n.U > 0:
     - Jn = Jn,a + Jn,c, Jn,a = -m (1 + e) n.U, Jn,c from the wall's
       cohesion law (hamakerContact: the sphere-plane force A r/(6 Dc^2)
       over the Hertz time of particle against wall material);
@@ -50,7 +51,8 @@ Description
     from the law's <law>Coeffs (E, nu). A pair law that gives the
     particles another E or nu is refused.
 
-    Usage, in the cohesiveHardSphereCoeffs dictionary:
+Usage
+    In the cohesiveHardSphereCoeffs dictionary:
     \verbatim
     walls
     {
@@ -59,13 +61,33 @@ Description
         cohesion     hamakerContact; // none | hamakerContact | hertzDMT | constantImpulse
         hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }  // A particle-wall; E, nu of the wall
         deposition   on;             // on: fixed where it touched | off
-        roughness    0;              // [deg]; 0: smooth
+        roughness    0;              // [deg], [0, 90]; 0: smooth
+        seed         1;              // of the tilts: required when a wall is rough
         patches { lowerWall { e 0.5; } }   // overrides by patch or group name
     }
+    \endverbatim
+    A caller, with walls that dictionary, pairCoeffs cohesiveHardSphereCoeffs,
+    material the cloud's constantProperties and a wall patch's name and
+    groups:
+    \verbatim
+    const dictionary coeffs
+        (cohesiveHardSphereWallLaw::coeffsFor(walls, patchName, groups));
+    const cohesiveHardSphereWallLaw law(coeffs, pairCoeffs, material);
+    normalDeviates deviates(seed);      // a rough wall's tilts
+    const cohesiveHardSphereWallLaw::outcome o = law.collide(p, n, &deviates);
+    // p touches the wall of outward unit normal n, n.U > 0; o.captured:
+    // held by the wall; o.p: the particle after the collision
     \endverbatim
 
 SourceFiles
     cohesiveHardSphereWallLaw.C
+
+See also
+    Foam::cohesiveHardSphereLaw
+    Foam::cohesionModel
+    Foam::normalDeviates
+    Foam::CohesiveHardSphereWallInteraction
+    doc/walls.md
 
 \*---------------------------------------------------------------------------*/
 

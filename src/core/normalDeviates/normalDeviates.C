@@ -15,7 +15,9 @@ License
 
 Foam::scalar Foam::normalDeviates::uniform()
 {
-    // splitmix64 (Steele, Lea & Flood 2014) of the seed's stream at count_
+    // Counter-based: splitmix64 (Steele, Lea & Flood 2014) of the seed's
+    // stream at count_, so that a deviate follows from the seed and its
+    // index alone
     std::uint64_t z =
         seed_*0x9E3779B97F4A7C15ull + std::uint64_t(count_ + 1)*0xBF58476D1CE4E5B9ull;
     ++count_;
@@ -30,6 +32,7 @@ Foam::scalar Foam::normalDeviates::uniform()
 
 Foam::scalar Foam::normalDeviates::next()
 {
+    // Box-Muller, of two uniform deviates
     const scalar u1 = uniform();
     const scalar u2 = uniform();
     return

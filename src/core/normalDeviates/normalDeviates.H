@@ -9,13 +9,23 @@ Class
     Foam::normalDeviates
 
 Description
-    Standard normal deviates that follow from a seed and their index alone
-    (counter-based: splitmix64 of seed and index, Box-Muller), so that a run
-    draws the same ones in serial, decomposed (where the master draws them
-    in the serial event order) and after a restart that continues the count.
+    Standard normal deviates that follow from a seed and their index alone,
+    so that a run draws the same ones in serial, decomposed (where the
+    master draws them in the serial event order) and after a restart that
+    continues the count.
+
+Usage
+    \verbatim
+    normalDeviates deviates(seed, count);   // count: uniform ones drawn before
+    const scalar gamma = roughness*deviates.next();
+    const label drawn = deviates.count();   // kept for a restart
+    \endverbatim
 
 SourceFiles
     normalDeviates.C
+
+See also
+    Foam::cohesiveHardSphereWallLaw
 
 \*---------------------------------------------------------------------------*/
 

@@ -108,6 +108,10 @@ bool Foam::functionObjects::meanVelocityGravity::execute()
     U.primitiveFieldRef() += flowDir_*dU;
     U.correctBoundaryConditions();
 
+    // meanVelocityForce's correction with rAU taken as deltaT, where
+    // meanVelocityForce has the solver's 1/A, which no function object
+    // sees; a larger A makes g reach the force the flow needs over a few
+    // steps rather than in one
     uniformDimensionedVectorField& g = this->g();
     g.value() += flowDir_*dU/time_.deltaTValue();
     setProperty("g", g.value());

@@ -22,12 +22,11 @@ Description
     After every step (execute) the velocity's volume average along Ubar,
     <U>, is set back to |Ubar| by adding the difference uniformly to U, and
     that difference over the step, (|Ubar| - <U>)/deltaT, is added to g
-    along Ubar: the force that would have kept the mean over the step. It
-    is meanVelocityForce's correction with rAU taken as deltaT, where
-    meanVelocityForce has the solver's 1/A, which no function object sees.
-    A larger A (backward's 1.5/deltaT, the viscous and the semi-implicit
-    drag parts) makes g reach the force the flow needs over a few steps,
-    geometrically, rather than in one; <U> is Ubar after every step.
+    along Ubar: the force that would have kept the mean over the step.
+    Where the solver's diagonal coefficient A is larger than 1/deltaT
+    (backward's 1.5/deltaT, the viscous and the semi-implicit drag parts),
+    g reaches the force the flow needs over a few steps, geometrically,
+    rather than in one; <U> is Ubar after every step.
     The solver writes its fields before the function objects execute, so
     a written U is the one before that step's correction.
 
@@ -58,6 +57,10 @@ Usage
 
 SourceFiles
     meanVelocityGravity.C
+
+See also
+    Foam::fv::meanVelocityForce
+    doc/function-objects.md
 
 \*---------------------------------------------------------------------------*/
 

@@ -13,8 +13,21 @@ Description
     the boundary's order: the walls the collision model collides with and
     the injection keeps its particles clear of.
 
+Usage
+    \verbatim
+    const labelList faces(meshWallFaces(mesh));
+    const indexedOctree<treeDataFace> walls
+    (
+        treeDataFace(false, mesh, faces), bb, 8, 10, 3.0    // bb: its box
+    );
+    \endverbatim
+
 SourceFiles
     meshWallFaces.C
+
+See also
+    Foam::WallFaces
+    Foam::RandomNonOverlappingInjection
 
 \*---------------------------------------------------------------------------*/
 

@@ -15,8 +15,21 @@ Description
     patches are refused: the cohesive hard-sphere model's images are
     translations.
 
+Usage
+    \verbatim
+    const periodicTranslations periodic(mesh);
+    for (const vector& t : periodic.translations())
+    {
+        const point image(x + t);
+    }
+    \endverbatim
+
 SourceFiles
     periodicTranslations.C
+
+See also
+    Foam::CohesiveHardSphere
+    Foam::RandomNonOverlappingInjection
 
 \*---------------------------------------------------------------------------*/
 

@@ -11,14 +11,24 @@ Class
 Description
     Cartesian positions of particles on a static mesh from their barycentric
     coordinates, the same to the bit as particle::position(), at a fraction
-    of its cost: each face's points are kept in the order of its tet
-    decomposition (from the face's base point), so that a particle's tet is
-    three reads instead of the face, its base point, a modulo and its owner
-    cell looked up for every particle. On a moving mesh, or one whose
-    topology changes, particle::position() itself.
+    of its cost. On a moving mesh, or one whose topology changes,
+    particle::position() itself.
+
+Usage
+    \verbatim
+    const tetPositions tets(mesh);
+    const tetPositions::pass position(tets);    // for one pass over many
+    for (const parcelType& p : cloud)
+    {
+        const point x(position(p));
+    }
+    \endverbatim
 
 SourceFiles
     tetPositions.C
+
+See also
+    Foam::SphereGather
 
 \*---------------------------------------------------------------------------*/
 
@@ -43,7 +53,11 @@ class tetPositions
         const polyMesh& mesh_;
 
         //- Points of face f from its tet base point, the base point again
-        //  at the end: facePoints_[faceStart_[f] .. faceStart_[f + 1])
+        //  at the end: facePoints_[faceStart_[f] .. faceStart_[f + 1]).
+        //  Each face's points in the order of its tet decomposition, so
+        //  that a particle's tet is three reads instead of the face, its
+        //  base point, a modulo and its owner cell looked up for every
+        //  particle
         labelList faceStart_;
         labelList facePoints_;
 

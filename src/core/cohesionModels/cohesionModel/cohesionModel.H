@@ -21,15 +21,33 @@ Description
     Selected by the keyword \c cohesion of cohesiveHardSphereCoeffs (or of
     its walls dictionary); the base holds the selected law's sub-dictionary
     <law>Coeffs, from which the law reads its coefficients once, in its
-    constructor (as OpenFOAM's PairModel holds its coeffDict):
+    constructor (as OpenFOAM's PairModel holds its coeffDict).
+
+Usage
+    In cohesiveHardSphereCoeffs, or its walls dictionary:
     \verbatim
     cohesion        hamakerContact;     // none | hamakerContact | hertzDMT | constantImpulse
     hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
+    \endverbatim
+    A caller, with coeffs that dictionary:
+    \verbatim
+    autoPtr<cohesionModel> law(cohesionModel::New(coeffs));
+    const cohesionModel::impulse J = law->Jnc(mEff, rEff, nG0);  // nG0 > 0
+    // J.Jnc [N s] >= 0; J.tc [s], 0 for a law without a duration
     \endverbatim
 
 SourceFiles
     cohesionModel.C
     cohesionModelNew.C
+
+See also
+    Foam::cohesionModels::noCohesion
+    Foam::cohesionModels::hamakerContact
+    Foam::cohesionModels::hertzDMT
+    Foam::cohesionModels::constantImpulse
+    Foam::cohesiveHardSphereLaw
+    Foam::cohesiveHardSphereWallLaw
+    doc/cohesion.md
 
 \*---------------------------------------------------------------------------*/
 

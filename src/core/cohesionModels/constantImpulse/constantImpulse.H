@@ -11,6 +11,9 @@ Class
 Description
     A given cohesive impulse Jn,c [N s], the same for every collision: for
     tests and for calibrating against experiments or resolved simulations.
+
+Usage
+    In cohesiveHardSphereCoeffs, or its walls dictionary:
     \verbatim
     cohesion        constantImpulse;
     constantImpulseCoeffs
@@ -21,6 +24,9 @@ Description
 
 SourceFiles
     constantImpulse.C
+
+See also
+    Foam::cohesionModel
 
 \*---------------------------------------------------------------------------*/
 

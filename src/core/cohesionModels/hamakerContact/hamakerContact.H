@@ -23,6 +23,8 @@ Description
     sphere-plane force A r/(6 Dc^2)) E and nu are the wall's and
     E* = [(1 - nu^2)/E + (1 - nup^2)/Ep]^-1 with the particle's Ep, nup.
 
+Usage
+    In cohesiveHardSphereCoeffs, or its walls dictionary:
     \verbatim
     cohesion        hamakerContact;
     hamakerContactCoeffs
@@ -37,6 +39,11 @@ Description
 
 SourceFiles
     hamakerContact.C
+
+See also
+    Foam::cohesionModel
+    Foam::cohesionModels::hertzDMT
+    src/core/collisionLaw/model.md (Eqs. 29-31)
 
 \*---------------------------------------------------------------------------*/
 

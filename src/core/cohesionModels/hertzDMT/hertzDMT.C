@@ -338,6 +338,11 @@ Foam::cohesionModels::hertzDMT::hertzDMT
 
 void Foam::cohesionModels::hertzDMT::tabulate()
 {
+    // alpha from e and the critical reduced approach speed vc by
+    // bisection, the effective restitution e_eff(v) on 129 speeds from vc
+    // to 1e4 vc, evenly in q = sqrt(ln(v/vc)), where e_eff rises linearly
+    // from zero; all by adaptive Dormand-Prince 5(4) integration of the
+    // reduced contact
     alpha_ = tsujiAlpha(e_);
     const reducedContact contact(1, alpha_);
     vCrit_ = stickingSpeed(contact);
@@ -378,6 +383,8 @@ void Foam::cohesionModels::hertzDMT::tabulate()
     slope_[nIntervals] =
         min(max(2.4*(e_ - eEff_[nIntervals])*qEnd, 0.0), 3*d[nIntervals - 1]);
 
+    // The error against direct integration at the table's midpoints (and
+    // beyond it), which the log gives
     errorBound_ = 0;
     for (label i = 0; i < nIntervals; ++i)
     {
@@ -401,13 +408,16 @@ Foam::scalar Foam::cohesionModels::hertzDMT::eEffInterpolated
 
     if (t >= nIntervals)
     {
-        // The deficit falls as v^(-6/5) beyond the table
+        // The deficit falls as v^(-6/5) beyond the table (adhesion against
+        // the largest Hertz force), continued from the table's last speed
+        // (3.5e-6 there for e = 0.9)
         return
             e_
           - (e_ - eEff_[nIntervals])*std::pow(tableSpan*vCrit_/v, 1.2);
     }
 
-    // Cubic Hermite on the interval k
+    // Monotone cubic Hermite in q on the interval k, so that it never
+    // leaves [0, e_eff(1e4 vc)] < e
     const label k = label(t);
     const scalar s = t - k;
     const scalar s2 = s*s;

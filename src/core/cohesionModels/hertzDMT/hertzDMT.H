@@ -28,17 +28,13 @@ Description
     which Hertz balances adhesion, and the speed V = sqrt(F delta0/m*), the
     contact is x'' = 1 - x^(3/2) - alpha sqrt(3/2) x^(1/4) x': it depends
     on alpha alone. So once, at construction, alpha is found from e, the
-    critical reduced approach speed vc below which the pair never separates
-    by bisection, and the effective restitution e_eff(v) = departure
-    speed/approach speed tabulated on 129 speeds from vc to 1e4 vc, evenly
-    in q = sqrt(ln(v/vc)), where e_eff rises linearly from zero; all by
-    adaptive Dormand-Prince 5(4) integration. A collision interpolates the
-    table by monotone cubic Hermite in q, so that it never leaves
-    [0, e_eff(1e4 vc)] < e; the log gives the error measured against direct
-    integration at the table's midpoints. Beyond the table the deficit
-    e - e_eff falls as v^(-6/5) (adhesion against the largest Hertz
-    force), continued from the table's last speed (3.5e-6 there for
-    e = 0.9).
+    critical reduced approach speed vc below which the pair never
+    separates, and the effective restitution e_eff(v) = departure
+    speed/approach speed tabulated from vc to 1e4 vc. A collision
+    interpolates the table, so that e_eff never leaves
+    [0, e_eff(1e4 vc)] < e; the log gives the error measured against
+    direct integration. Beyond the table the deficit e - e_eff falls as
+    v^(-6/5).
 
     Head-on approach speed u = n.G0, v = u/V:
     - v > vc, the resolved contact separates: Jn,c = m* (e - e_eff) u, so
@@ -61,6 +57,8 @@ Description
     net work over the contact), every pair departs at e times its approach
     and Jn,c = 0.
 
+Usage
+    In cohesiveHardSphereCoeffs, or its walls dictionary:
     \verbatim
     cohesion        hertzDMT;
     hertzDMTCoeffs
@@ -71,12 +69,18 @@ Description
         Dc      2e-10;      // surface separation at contact [m], > 0 (default)
     }
     \endverbatim
-    e of cohesiveHardSphereCoeffs must be in (0, 1]: no finite damping
-    gives e = 0 (above alpha = 1.8 the dry contact creeps back to zero
-    overlap without ever departing).
+    e of cohesiveHardSphereCoeffs (of walls, at a wall) must be in (0, 1]:
+    no finite damping gives e = 0 (above alpha = 1.8 the dry contact creeps
+    back to zero overlap without ever departing).
 
 SourceFiles
     hertzDMT.C
+
+See also
+    Foam::cohesionModel
+    Foam::cohesionModels::hamakerContact
+    Foam::PairHertzDMT
+    doc/cohesion.md
 
 \*---------------------------------------------------------------------------*/
 

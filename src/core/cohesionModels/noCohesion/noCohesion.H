@@ -11,12 +11,18 @@ Class
 Description
     No cohesion: Jn,c = 0, which leaves the classic hard-sphere model of
     Crowe et al.
+
+Usage
+    In cohesiveHardSphereCoeffs, or its walls dictionary (no coefficients):
     \verbatim
     cohesion        none;
     \endverbatim
 
 SourceFiles
     noCohesion.C
+
+See also
+    Foam::cohesionModel
 
 \*---------------------------------------------------------------------------*/
 

@@ -10,16 +10,21 @@ Function
 
 Description
     Empty a list that is refilled every step with about n entries, and give
-    it room for them and a few more.
+    it room for them and a few more, so that the per-sphere lists hold
+    about n entries each and a list that grows a little every step is not
+    reallocated every step.
 
-    DynamicList doubles its capacity whenever it outgrows it: a step that
-    appends one entry past the last step's size (an agglomerate made in the
-    step, a particle injected) would leave the list, and every list beside
-    it, twice as large for the rest of the run. Here the capacity is set to
-    n plus a thirty-second (and 16) whenever it has less than a
-    sixty-fourth to spare or more than a sixteenth, so that the per-sphere
-    lists hold about n entries each and a list that grows a little every
-    step is not reallocated every step.
+Usage
+    \verbatim
+    DynamicList<point> xEnd;
+    clearWithRoom(xEnd, nSpheres);      // every step, before it is refilled
+    forAll(spheres, i) { xEnd.append(end(spheres[i])); }
+    \endverbatim
+
+See also
+    Foam::stepSpheres
+    Foam::stepCollisions
+    Foam::sweptBoxGrid
 
 \*---------------------------------------------------------------------------*/
 
@@ -36,6 +41,12 @@ namespace Foam
 template<class T, int SizeMin>
 inline void clearWithRoom(DynamicList<T, SizeMin>& list, const label n)
 {
+    // DynamicList doubles its capacity whenever it outgrows it: a step that
+    // appends one entry past the last step's size (an agglomerate made in
+    // the step, a particle injected) would leave the list, and every list
+    // beside it, twice as large for the rest of the run. Here the capacity
+    // is set to n plus a thirty-second (and 16) whenever it has less than a
+    // sixty-fourth to spare or more than a sixteenth
     list.clear();
     if (list.capacity() < n + n/64 + 16 || list.capacity() > n + n/16 + 16)
     {

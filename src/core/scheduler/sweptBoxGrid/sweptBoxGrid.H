@@ -13,23 +13,31 @@ Description
     boxes that the spheres sweep in a step (path plus radius), so that only
     spheres whose boxes overlap are tested.
 
-    The boxes given to reset() are sorted into the bins at once
-    (counting sort, linear in their number); boxes of paths that change
-    within the step are added later, each into a list of its own bins.
-    Boxes are held in single precision relative to the grid's origin,
-    rounded outward: they contain the boxes given, so that no overlap is
-    lost, at half the memory (a few more candidates, of no contact, in a
-    domain many orders of magnitude larger than the boxes).
-    The bins' sides follow the boxes (twice their mean side in each
-    direction: long bins for the long, thin paths of a shear flow), and are
-    enlarged when the bins would outnumber the boxes, so that memory and
-    time stay linear in the number of spheres for any spread of the
-    particles. A dimension the boxes do not extend in (the normal of a 2-D
-    case) has one bin. Boxes that reach outside the grid fall into its edge
-    bins.
+    Every pair of given boxes that overlap is reported once
+    (forAllOverlapping), and every item, given or added, whose box overlaps
+    a query box once (overlapping). The boxes kept contain the boxes given,
+    so that no overlap is lost (a few more candidates, of no contact).
+    Boxes of paths that change within the step are added later (an added
+    box may replace one added before). Memory and time stay linear in the
+    number of spheres for any spread of the particles; the storage is kept
+    between resets, until clearStorage.
+
+Usage
+    \verbatim
+    sweptBoxGrid grid;
+    grid.reset(n, [&](const label p) { return sweptBox(p); });  // boundBox
+    grid.forAllOverlapping([&](const label p, const label q) { test(p, q); });
+    const label a = grid.add(newBox);       // a path changed in the step
+    grid.overlapping(newBox, candidates);   // items given or added
+    \endverbatim
 
 SourceFiles
     sweptBoxGrid.C
+    sweptBoxGridTemplates.C
+
+See also
+    Foam::stepCollisions
+    Foam::clearWithRoom
 
 \*---------------------------------------------------------------------------*/
 
@@ -57,7 +65,10 @@ class sweptBoxGrid
 {
     // Private data types
 
-        //- A box relative to the origin, rounded outward to floats
+        //- A box relative to the grid's origin, rounded outward to floats:
+        //  it contains the box given, so that no overlap is lost, at half
+        //  the memory (a few more candidates, of no contact, in a domain
+        //  many orders of magnitude larger than the boxes)
         struct floatBox
         {
             float lo[3];
@@ -101,7 +112,8 @@ class sweptBoxGrid
         //  more), from the sort's count for its placing
         DynamicList<label> oneBin_;
 
-        //- Items added, by bin
+        //- Items added, by bin: each added item in a list of each of its
+        //  own bins (the given ones are sorted into binItems_ at once)
         Map<DynamicList<label>> added_;
 
         //- Last query that met each item (no item reported twice)
@@ -133,7 +145,8 @@ class sweptBoxGrid
         //- Bin index in direction d of a coordinate relative to the origin
         label binIndex(const direction d, const scalar x) const
         {
-            // Clamped before truncation (the floor, once not negative)
+            // Clamped before truncation (the floor, once not negative):
+            // boxes that reach outside the grid fall into its edge bins
             return label
             (
                 min(max((x - binLow_[d])*invBinSize_[d], scalar(0)), nBins_[d] - 1)

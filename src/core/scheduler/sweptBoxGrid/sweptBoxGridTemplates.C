@@ -55,13 +55,14 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     }
     binLow_ = all.min() - origin_;
 
-    // Each direction's side from the boxes' sides in it: paths along a
-    // shear flow are long and thin, and square bins of their length would
-    // hold many that pass side by side
+    // Each direction's side from the boxes' sides in it, twice their mean
+    // side: paths along a shear flow are long and thin, and square bins of
+    // their length would hold many that pass side by side (long bins for
+    // the long, thin paths)
     vector binSize(max(2*sumSpan/nGiven, vector::uniform(VSMALL)));
 
     // Bins in each direction for the bins' sides, one in directions of no
-    // extent
+    // extent (the normal of a 2-D case)
     const scalar maxBins = scalar(nGiven) + 8;
     const vector span(all.span());
     auto binsFor = [&span, maxBins](const vector& h)
@@ -76,7 +77,9 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
 
     // Grow the bins until there are at most as many as boxes (more, in a
     // dilute scene, cost cache misses and find no more pairs), scaling by the
-    // excess in the directions that have more than one bin
+    // excess in the directions that have more than one bin, so that memory
+    // and time stay linear in the number of spheres for any spread of the
+    // particles
     for (nBins_ = binsFor(binSize); ; nBins_ = binsFor(binSize))
     {
         const scalar n =
@@ -96,9 +99,9 @@ void Foam::sweptBoxGrid::reset(const label nGiven, const BoxOf& boxOf)
     invBinSize_ = cmptDivide(vector::one, binSize);
     const label nBins = nBins_.x()*nBins_.y()*nBins_.z();
 
-    // Counting sort of the items into the bins they cover: counts, their
-    // running sums (where each bin ends), then each item in front of its
-    // bins' ends, which leaves them at their starts
+    // Counting sort of the items into the bins they cover, linear in their
+    // number: counts, their running sums (where each bin ends), then each
+    // item in front of its bins' ends, which leaves them at their starts
     binStart_.clear();
     binStart_.setSize(nBins + 1, label(0));
     clearWithRoom(oneBin_, nGiven);

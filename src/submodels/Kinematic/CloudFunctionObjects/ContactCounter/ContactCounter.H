@@ -47,6 +47,12 @@ Usage
 SourceFiles
     ContactCounter.C
 
+See also
+    Foam::PairCollision
+    Foam::PairHertzDMT
+    Foam::CohesiveHardSphere
+    doc/function-objects.md
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef ContactCounter_H

@@ -28,6 +28,8 @@ Description
     1000 tries per particle: the packing is too dense for random addition.
 
 Usage
+    In constant/kinematicCloudProperties, subModels, with
+    libs ("libcohesiveHardSphere.so") in system/controlDict:
     \verbatim
     injectionModels
     {
@@ -53,6 +55,11 @@ Usage
 
 SourceFiles
     RandomNonOverlappingInjection.C
+
+See also
+    Foam::ManualInjection
+    Foam::CohesiveHardSphere
+    doc/injection.md
 
 \*---------------------------------------------------------------------------*/
 

@@ -28,15 +28,22 @@ Description
     A particle that reaches a patch that is not a wall escapes; cyclic,
     empty, symmetry and wedge patches are the tracking's own.
 
-    Usage, in constant/kinematicCloudProperties, subModels (no coefficients
-    of its own; it needs collisionModel cohesiveHardSphere, whose
-    cohesiveHardSphereCoeffs stand for them):
+Usage
+    In constant/kinematicCloudProperties, subModels (no coefficients of its
+    own; it needs collisionModel cohesiveHardSphere, whose
+    cohesiveHardSphereCoeffs stand for them, and is required there with a
+    walls dictionary):
     \verbatim
     patchInteractionModel cohesiveHardSphere;
     \endverbatim
 
 SourceFiles
     CohesiveHardSphereWallInteraction.C
+
+See also
+    Foam::CohesiveHardSphere
+    Foam::cohesiveHardSphereWallLaw
+    doc/walls.md
 
 \*---------------------------------------------------------------------------*/
 

@@ -18,8 +18,21 @@ Description
     type and age of a parent. Its spin is the agglomerate's (Eq. 23); as a
     sphere its angular momentum is then (2/5) M r_agg^2 omega_agg.
 
+Usage
+    \verbatim
+    AgglomerateInjector<CloudType> injector(cloud, mover);
+    injector.inject(o.agglomerate, parent, centre - parent.position());
+    injector.remove(parent);                // each parent, once injected
+    mover.move();                           // the agglomerates to their centres
+    \endverbatim
+
 SourceFiles
     AgglomerateInjector.C
+
+See also
+    Foam::cohesiveHardSphereLaw
+    Foam::ParcelMover
+    Foam::CohesiveHardSphere
 
 \*---------------------------------------------------------------------------*/
 

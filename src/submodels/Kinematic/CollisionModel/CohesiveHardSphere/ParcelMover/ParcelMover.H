@@ -21,8 +21,19 @@ Description
 
     move() is collective in a decomposed run.
 
+Usage
+    \verbatim
+    ParcelMover<CloudType> mover(cloud);
+    mover.add(p, xEnd - p.position());      // each parcel to move
+    const label stopped = mover.move();     // on every processor
+    \endverbatim
+
 SourceFiles
     ParcelMover.C
+
+See also
+    Foam::CohesiveHardSphere
+    Foam::AgglomerateInjector
 
 \*---------------------------------------------------------------------------*/
 

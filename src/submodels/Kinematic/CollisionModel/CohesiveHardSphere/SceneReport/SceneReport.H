@@ -37,8 +37,23 @@ Description
       collisions are binary and instantaneous, which warns above 0.1;
     - contacts skipped by the inelastic-collapse cap, which warns.
 
+Usage
+    Made by collisionModel cohesiveHardSphere, which has no keywords for
+    it; its caller:
+    \verbatim
+    SceneReport<CloudType> scene(cloud, law);
+    scene.begin(nParcels, deltaT);          // each step, before its collisions
+    scene.step(counts, nParcels, deltaT);   // after them
+    scene.write(file, atEnd);               // at a write, and at the end
+    \endverbatim
+
 SourceFiles
     SceneReport.C
+
+See also
+    Foam::CohesiveHardSphere
+    Foam::cohesionModel
+    doc/scene-report.md
 
 \*---------------------------------------------------------------------------*/
 

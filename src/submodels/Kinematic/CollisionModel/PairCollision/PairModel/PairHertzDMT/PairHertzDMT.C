@@ -202,7 +202,11 @@ Foam::label Foam::PairHertzDMT<CloudType>::nSubCycles() const
 
     for (const typename CloudType::parcelType& p : this->owner())
     {
-        // The parcel with itself: m* = m/2, r* = d/4
+        // The parcel with itself: m* = m/2, r* = d/4. Over all pairs of
+        // parcels both time scales are at least their smallest value for a
+        // parcel with itself (they grow with m*^2/r* and m*^3/r*^2, which
+        // are quasi-concave in (1/r*, 1/m*)), exactly that for a
+        // monodisperse cloud, so that is all it looks at
         const scalar mEff = 0.5*p.mass();
         const scalar rEff = 0.25*collisionDiameter(p);
 
@@ -278,11 +282,13 @@ void Foam::PairHertzDMT<CloudType>::evaluatePair
     // before to half a step after (the cloud's leapfrog). While the
     // overlap, continued linearly at the rate deltaDot, stays positive over
     // that interval the force is taken at its middle; over an interval in
-    // which the pair touches or separates the normal force is its mean
-    // over the part in contact (exact for the linear overlap), so that
-    // neither the onset of the adhesion nor the steep start of the damping
-    // falls on the step grid. The repulsion and the pull; false when the
-    // pair is apart throughout the interval.
+    // which the pair touches or separates (the overlap, continued
+    // linearly, changes sign in it) the normal force is its mean over the
+    // part in contact (exact for the linear overlap), so that neither the
+    // onset of the adhesion nor the steep start of the damping (its
+    // delta^(1/4), averaged) falls on the step grid, which would cost some
+    // 0.5/N in the restitution at N steps a contact. The repulsion and the
+    // pull; false when the pair is apart throughout the interval.
     auto normal = [&]
     (
         const scalar deltaDot,
@@ -344,8 +350,9 @@ void Foam::PairHertzDMT<CloudType>::evaluatePair
     const scalar eta = etaCoeff*sqrt(sqrt(delta));
 
     // Tangential: slip of A's contact point over B's, the contact point
-    // in the middle of the overlap, so that the lever arms add up to the
-    // distance of the centres and the pair's angular momentum is kept
+    // in the middle of the overlap (lever arms r - delta/2), so that the
+    // lever arms add up to the distance of the centres and the pair's
+    // angular momentum is kept
     const scalar lA = rA - 0.5*delta;
     const scalar lB = rB - 0.5*delta;
     const vector USlip =
@@ -381,11 +388,15 @@ void Foam::PairHertzDMT<CloudType>::evaluatePair
     const scalar kT = 8*GEff_*sqrtRDelta;
     vector fT = -kT*xi - eta*USlip;
 
+    // The slider's load: the repulsion's magnitude plus the adhesion (in
+    // DMT the Hertz force carries both the load and the pull)
     const scalar fTMax = mu_*(mag(FRep) + FAdh);
     const scalar fTMag = mag(fT);
     if (fTMag > fTMax)
     {
-        // Slides: the force at the slider's limit, carried by the spring
+        // Slides: the trial force scaled to the slider's limit, carried by
+        // the spring alone (xi = -F_t/k_t), so that a reversal starts from
+        // the limit
         fT *= fTMax/fTMag;
         xi = -fT/kT;
     }

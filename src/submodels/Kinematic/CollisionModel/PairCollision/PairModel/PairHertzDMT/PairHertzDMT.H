@@ -42,29 +42,21 @@ Description
 
     The slider's load is the reading of the paper's Eq. 7 that hertzDMT
     uses (friction on |Jn,a| + Jn,c): the repulsion's magnitude plus the
-    adhesion, which is what presses the contact (in DMT the Hertz force
-    carries both the load and the pull). At the slider's limit the force
-    is the trial force scaled to it, and the spring is reset to carry it
-    alone (xi = -F_t/k_t), so that a reversal starts from the limit. The
-    contact point is in the middle of the overlap (lever arms
-    r - delta/2, which add up to the centres' distance), so that the
-    pair's angular momentum is kept exactly.
+    adhesion, which is what presses the contact. At the slider's limit the
+    spring is reset to carry the sliding force, so that a reversal starts
+    from the limit. The contact point is in the middle of the overlap, so
+    that the pair's angular momentum is kept exactly.
 
-    Time integration: the cloud's leapfrog applies the force found at the
-    positions of a step over the half steps either side, with velocities
-    half a step behind the positions. So the overlap rate is the one now,
-    predicted by the pair's own normal force, and over an interval in which
-    the pair touches or separates (the overlap, continued linearly, changes
-    sign in it) the normal force is its mean over the part in contact,
-    exact for the linear overlap: the adhesion switches on and off within
-    the step, and the steep delta^(1/4) of the damping is averaged, rather
-    than falling on the step grid (which costs some 0.5/N in the
-    restitution at N steps a contact). A pair that is apart at the step
-    but touches within the interval feels that mean, without a collision
-    record. With it the restitution converges at first order in the step:
-    at N = 40 within about 1e-4 of the resolved contact from 3 times the
-    critical speed up, within 2e-3 just above it, where the slow exit
-    against the pull is hardest to resolve.
+    Time steps: where a pair touches or separates within the interval over
+    which a step's force acts, the normal force is its mean over the part
+    in contact, so that the adhesion switches on and off within the step
+    rather than on the step grid. A pair that is apart at the step but
+    touches within the interval feels that mean, without a collision
+    record. The restitution converges at
+    first order in the step: at N = 40 steps a contact within about 1e-4
+    of the resolved contact from 3 times the critical speed up, within
+    2e-3 just above it, where the slow exit against the pull is hardest
+    to resolve.
 
     Sub-cycles: pairCollision moves and collides nSubCycles() times a step,
     each sub-cycle a collisionResolutionSteps'th of the shortest contact
@@ -72,13 +64,11 @@ Description
     impact, 2.868 (m*^2/(r* E*^2 v))^(1/5), at the worst relative speed
     v = 2 max|U|, and, with adhesion, half the period of small oscillations
     of a bonded pair about its rest overlap delta0 = (F_adh/K)^(2/3),
-    pi sqrt(m* /k_n(delta0)). Over all pairs of parcels both are at least
-    their smallest value for a parcel with itself (m* = m/2, r* = d/4;
-    they grow with m*^2/r* and m*^3/r*^2, which are quasi-concave in
-    (1/r*, 1/m*)), exactly that for a monodisperse cloud, so that is all it
-    looks at. The tangential spring oscillates about 1.8 times faster
-    (k_t/k_n = 2 (1 - nu)/(2 - nu) on 2/7 of m*); pairSpringSliderDashpot
-    counts its steps on an estimate 0.61 times Hertz's duration.
+    pi sqrt(m* /k_n(delta0)), both taken for each parcel with itself, which
+    bounds them over all pairs of parcels. The tangential spring oscillates
+    about 1.8 times faster (k_t/k_n = 2 (1 - nu)/(2 - nu) on 2/7 of m*);
+    pairSpringSliderDashpot counts its steps on an estimate 0.61 times
+    Hertz's duration.
 
     With useEquivalentSize a parcel collides as a sphere of the diameter
     d cbrt(volumeFactor nParticle) and the mass of one particle, as in
@@ -87,23 +77,52 @@ Description
     largest parcels with themselves is logged once, with a warning above
     0.1 (outside DMT's range, as hertzDMT).
 
+Usage
+    In constant/kinematicCloudProperties, subModels, with
+    libs ("libcohesiveHardSphere.so") in system/controlDict; the particles'
+    material is youngsModulus and poissonsRatio of constantProperties:
     \verbatim
-    pairModel       hertzDMT;
-    hertzDMTCoeffs
+    collisionModel  pairCollision;
+    pairCollisionCoeffs
     {
-        e                           0.9;     // dry head-on restitution, (0, 1]
-        mu                          0.15;    // Coulomb friction, >= 0
-        A                           1e-19;   // Hamaker constant [J], >= 0
-        Dc                          2e-10;   // contact separation [m], > 0 (default)
-        collisionResolutionSteps    40;      // steps per contact time, >= 1
-        useEquivalentSize           no;
-        // volumeFactor             1;       // > 0, with useEquivalentSize
-        // forceRampTime            1e-6;    // [s], > 0 (default: none)
+        maxInteractionDistance      10e-6;   // the largest diameter [m]
+        writeReferredParticleCloud  no;
+        pairModel       hertzDMT;
+        hertzDMTCoeffs
+        {
+            e                           0.9;     // dry head-on restitution, (0, 1]
+            mu                          0.15;    // Coulomb friction, >= 0
+            A                           1e-19;   // Hamaker constant [J], >= 0
+            Dc                          2e-10;   // contact separation [m], > 0 (default)
+            collisionResolutionSteps    40;      // steps per contact time, >= 1
+            useEquivalentSize           no;
+            // volumeFactor             1;       // > 0, with useEquivalentSize
+            // forceRampTime            1e-6;    // [s], > 0 (default: none)
+        }
+        wallModel       wallSpringSliderDashpot;    // OpenFOAM's; here one
+        wallSpringSliderDashpotCoeffs               // that never sets the
+        {                                           // sub-cycles
+            useEquivalentSize   no;
+            collisionResolutionSteps 1;
+            youngsModulus       1e3;
+            poissonsRatio       0.16;
+            alpha               0;
+            b                   1.5;
+            mu                  0;
+            cohesionEnergyDensity 0;
+        }
     }
     \endverbatim
 
 SourceFiles
     PairHertzDMT.C
+
+See also
+    Foam::cohesionModels::hertzDMT
+    Foam::PairSpringSliderDashpot
+    Foam::PairCollision
+    Foam::ContactCounter
+    doc/pair-hertz-dmt.md
 
 \*---------------------------------------------------------------------------*/
 
