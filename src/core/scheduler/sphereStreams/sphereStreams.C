@@ -10,9 +10,8 @@ License
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
-void Foam::writeSpheres
+Foam::scalarList Foam::packSpheres
 (
-    Ostream& os,
     const UList<stepCollisions::sphere>& spheres
 )
 {
@@ -30,17 +29,16 @@ void Foam::writeSpheres
             }
         }
     }
-    os  << data;
+    return data;
 }
 
 
-void Foam::readSpheres
+void Foam::unpackSpheres
 (
-    Istream& is,
+    const UList<scalar>& data,
     DynamicList<stepCollisions::sphere>& spheres
 )
 {
-    const scalarList data(is);
     for (label k = 0; k < data.size(); k += 11)
     {
         spheres.append
@@ -55,6 +53,26 @@ void Foam::readSpheres
             }
         );
     }
+}
+
+
+void Foam::writeSpheres
+(
+    Ostream& os,
+    const UList<stepCollisions::sphere>& spheres
+)
+{
+    os  << packSpheres(spheres);
+}
+
+
+void Foam::readSpheres
+(
+    Istream& is,
+    DynamicList<stepCollisions::sphere>& spheres
+)
+{
+    unpackSpheres(scalarList(is), spheres);
 }
 
 

@@ -6,14 +6,18 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 
 Description
-    The scheduler's spheres on a stream between processors: 11 scalars a
-    sphere (m, r, x, U, omega) in one scalarList, so that a stream carries
-    a block of spheres as one list.
+    The scheduler's spheres between processors: 11 scalars a sphere (m, r,
+    x, U, omega) in one scalarList, so that a stream or a scatter carries a
+    block of spheres as one list.
 
 Usage
     \verbatim
     writeSpheres(os, spheres);      // on the sending processor
     readSpheres(is, spheres);       // appends, on the receiving one
+
+    scalarList data(packSpheres(spheres));
+    Pstream::scatter(data);
+    unpackSpheres(data, spheres);   // appends
     \endverbatim
 
 SourceFiles
@@ -33,6 +37,16 @@ See also
 
 namespace Foam
 {
+
+//- The spheres as one list of scalars
+scalarList packSpheres(const UList<stepCollisions::sphere>& spheres);
+
+//- The spheres of such a list, appended
+void unpackSpheres
+(
+    const UList<scalar>& data,
+    DynamicList<stepCollisions::sphere>& spheres
+);
 
 //- Write the spheres to the stream
 void writeSpheres(Ostream& os, const UList<stepCollisions::sphere>& spheres);

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "Deposits.H"
+#include "sphereStreams.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -85,37 +86,14 @@ void Foam::Deposits<CloudType>::add(const scalar dt)
 {
     if (Pstream::parRun())
     {
-        List<stepCollisions::sphere> spheres(new_);
+        scalarList data(packSpheres(new_));
         labelList patches(newPatch_);
         scalarList times(newTime_);
-        scalarList data(5*spheres.size());
-        forAll(spheres, d)
-        {
-            data[5*d] = spheres[d].m;
-            data[5*d + 1] = spheres[d].r;
-            for (direction c = 0; c < 3; ++c)
-            {
-                data[5*d + 2 + c] = spheres[d].x[c];
-            }
-        }
         Pstream::scatter(data);
         Pstream::scatter(patches);
         Pstream::scatter(times);
         new_.clear();
-        for (label k = 0; k < data.size(); k += 5)
-        {
-            new_.append
-            (
-                stepCollisions::sphere
-                {
-                    data[k],
-                    data[k + 1],
-                    vector(data[k + 2], data[k + 3], data[k + 4]),
-                    Zero,
-                    Zero
-                }
-            );
-        }
+        unpackSpheres(data, new_);
         newPatch_ = patches;
         newTime_ = times;
     }
