@@ -504,7 +504,8 @@ def check_pair(coeffs, p, r, stats):
     if r["outcome"] not in ("bounce", "agglomerate") or r["regime"] not in ("slide", "stick"):
         bad.append("outcome %s, regime %s" % (r["outcome"], r["regime"]))
     if not (r["Jna"] <= 0 <= r["Jnc"] and r["Jt"] <= 0 <= r["tc"]):
-        bad.append("impulse signs: Jna %g Jnc %g Jt %g tc %g" % (r["Jna"], r["Jnc"], r["Jt"], r["tc"]))
+        bad.append("impulse signs: Jna %g Jnc %g Jt %g tc %g"
+                   % (r["Jna"], r["Jnc"], r["Jt"], r["tc"]))
     if not 0 <= r["repeats"] <= 100 or (not on and r["repeats"]):
         bad.append("repeats %s" % r["repeats"])
 
@@ -550,7 +551,8 @@ def check_pair(coeffs, p, r, stats):
             bad.append("momentum: M U - (m1 U1 + m2 U2) = %s, %.3g of %.3g"
                        % (P1 - P0, norm(P1 - P0) / scale, scale))
         if abs(r["d"] ** 3 - (p["d1"] ** 3 + p["d2"] ** 3)) > TOL_GEOMETRY * r["d"] ** 3:
-            bad.append("volume: d^3 = %r, d1^3 + d2^3 = %r" % (r["d"] ** 3, p["d1"] ** 3 + p["d2"] ** 3))
+            bad.append("volume: d^3 = %r, d1^3 + d2^3 = %r"
+                       % (r["d"] ** 3, p["d1"] ** 3 + p["d2"] ** 3))
         xc = (m1 * p["x1"] + m2 * p["x2"]) / M
         if norm(r["x"] - xc) > TOL_GEOMETRY * (r1 + r2 + norm(xc)):
             bad.append("centre %s, centre of mass %s" % (r["x"], xc))
