@@ -505,9 +505,6 @@ def test_bad_scene_stops_naming_the_entry(entry, words):
         assert w in msg, msg
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: the scheduler's 'collides "
-                   "once' rule asks for a contact time of exactly 0, and the "
-                   "round-off of the contact distance often gives 1e-19 s instead")
 def test_pair_left_approaching_collides_once():
     """With agglomeration off, a pair that Eq. 20 captures leaves still
     approaching; stepCollisions means to collide it once (no re-collision

@@ -149,24 +149,24 @@ void Foam::stepCollisions::queuePair
     const sphere& si = spheres_[i];
     const sphere& sb = spheres_[b];
 
-    const scalar tau = contactTime
-    (
-        positionAt(b, t) + shift - positionAt(i, t),
-        sb.U - si.U,
-        si.r + sb.r
-    );
+    const vector d(positionAt(b, t) + shift - positionAt(i, t));
+    const scalar sigma = si.r + sb.r;
+    const scalar tau = contactTime(d, sb.U - si.U, sigma);
 
     if (tau < 0 || t + tau > deltaT_)
     {
         return;
     }
 
-    // A pair just collided and left approaching by the law collides once
+    // A pair just collided and left approaching by the law collides once:
+    // its next contact is the same one, at the contact distance to within
+    // the round-off of the positions (which may make it a time of 1e-19 s
+    // rather than 0)
     if
     (
-        tau == 0
-     && lastTime_[i] == t
+        lastTime_[i] == t
      && lastPartner_[i] == b
+     && magSqr(d) <= sqr(sigma*(1 + 1e-9))
     )
     {
         return;
