@@ -113,6 +113,23 @@ EnumType getChoice
     return choices[str];
 }
 
+//- Optional keyword whose word is one of the choices' names
+template<class EnumType>
+EnumType getChoiceOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const Enum<EnumType>& choices,
+    const EnumType deflt
+)
+{
+    if (!dict.found(key, keyType::LITERAL))
+    {
+        return deflt;
+    }
+    return getChoice(dict, key, choices);
+}
+
 } // End namespace coeffReaders
 } // End namespace Foam
 

@@ -56,12 +56,13 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
     cohesion_(cohesionModel::New(coeffs))
 {
     // Every law's Coeffs may stand by, only the selected one's is read;
-    // walls is the wall law's (cohesiveHardSphereWallLaw), the last three
-    // the collisions.dat writer's (functionObjects::writeFile)
+    // walls is the wall law's (cohesiveHardSphereWallLaw), initialOverlaps
+    // the cloud's (CohesiveHardSphere), the last three the collisions.dat
+    // writer's (functionObjects::writeFile)
     wordList allowed
     ({
         "e", "f", "tangentialCriterion", "agglomerateInertia",
-        "agglomeration", "cohesion", "walls",
+        "agglomeration", "cohesion", "walls", "initialOverlaps",
         "writePrecision", "writeToFile", "useUserTime"
     });
     for (const word& law : cohesionModel::lawNames())

@@ -149,6 +149,10 @@ public:
 
             //- Sum of the collisions' normal approach speeds n.G0 [m/s]
             scalar approachSpeed = 0;
+
+            //- Pairs that overlapped where they started (the cloud's check
+            //  before the events, initialOverlaps)
+            label initialOverlaps = 0;
         };
 
         //- One collision of the step, as logged

@@ -64,6 +64,7 @@ Usage
             agglomeration        on;
             cohesion             hamakerContact;
             hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
+            initialOverlaps      warn;      // optional: error | warn | resolve
             walls                                   // optional
             {
                 e           0.9;
@@ -80,9 +81,25 @@ Usage
     \endverbatim
 
     Restrictions: a transient cloud; every parcel one particle
-    (parcelBasisType fixed, nParticle 1); with a walls dictionary,
-    patchInteractionModel cohesiveHardSphere. The debug switch at 2
-    compares every gathered position with particle::position().
+    (parcelBasisType fixed, nParticle 1), with a positive, finite diameter
+    and density and a finite position, velocity and spin (checked as the
+    particles are gathered, each step: a bad one stops the run, naming it);
+    with a walls dictionary, patchInteractionModel cohesiveHardSphere. The
+    debug switch at 2 compares every gathered position with
+    particle::position().
+
+    Particles that overlap where they start (a pair of which one is new:
+    injected in the step, or read at the start of a case, compared where
+    the model starts their straight paths, at the later appearance) are,
+    by initialOverlaps: error: listed, and the run stops; warn (the
+    default): counted in the log and the scene report, and collided as
+    they are; resolve: moved apart along their centre lines to contact,
+    each pair's centre of mass kept, and how far each moved said in the
+    log. Coincident centres stop the run in every mode; agglomerates that
+    grow into a neighbour within a step are no initial overlap. (warn is
+    the default: where paths bend within a step, deltaT comparable to the
+    particles' relaxation time, particles injected apart can start their
+    straight paths overlapping, which error would stop.)
 
 SourceFiles
     CohesiveHardSphere.C
@@ -104,6 +121,7 @@ See also
 #include "CollisionModel.H"
 #include "cohesiveHardSphereLaw.H"
 #include "stepCollisions.H"
+#include "initialOverlaps.H"
 #include "stepSpheres.H"
 #include "stepOutcome.H"
 #include "periodicTranslations.H"
@@ -137,6 +155,16 @@ public:
 
     typedef typename CloudType::parcelType parcelType;
 
+    //- What to do with particles that overlap where they start
+    enum class overlapHandling
+    {
+        error,
+        warn,
+        resolve
+    };
+
+    static const Enum<overlapHandling> overlapHandlingNames;
+
 
 private:
 
@@ -147,6 +175,9 @@ private:
 
         //- The collision law
         const cohesiveHardSphereLaw law_;
+
+        //- What to do with particles that overlap where they start
+        const overlapHandling initialOverlaps_;
 
         //- The patch interaction model that hands the tracking's wall hits
         //  to this model (null when another is selected)
@@ -207,6 +238,10 @@ private:
         //- (Re)build the lists if the step's reach exceeds their range
         void updateRange(const scalar rMax, const scalar UMax, const scalar dt);
 
+        //- The pairs of which one is new that overlap where they start:
+        //  stop, say or separate them (initialOverlaps); their number
+        label checkInitialOverlaps(const scalar dt);
+
         //- Run the step on the spheres and sort what it does by processor
         stepCollisions::counts runStep(const scalar dt);
 
@@ -265,9 +300,12 @@ public:
 
     // Member Functions
 
-        //- Hard spheres need no sub-cycles
+        //- Hard spheres need no sub-cycles. The cloud asks before it moves
+        //  the parcels, after the step's injection: the one call there is,
+        //  so the new parcels are checked here, before forces meet them
         virtual label nSubCycles() const
         {
+            gather_.checkInjected();
             return 1;
         }
 

@@ -87,8 +87,8 @@ void Foam::DecomposedExchange<CloudType>::gatherSpheres
     {
         UOPstream os(Pstream::masterNo(), pBufs);
         writeSpheres(os, spheres.spheres);
-        os  << spheres.keys << spheres.xEnd << spheres.cellOf << exported_
-            << seenKeys_ << seenAt_;
+        os  << spheres.keys << spheres.xEnd << spheres.cellOf
+            << spheres.appeared << exported_ << seenKeys_ << seenAt_;
         if (handOff)
         {
             os  << handOff->keys() << handOff->fractions()
@@ -133,6 +133,7 @@ void Foam::DecomposedExchange<CloudType>::gatherSpheres
         const List<labelPair> keys(is);
         const List<point> xEnd(is);
         const labelList cellOf(is);
+        const scalarList appeared(is);
         const labelList exported(is);
         is  >> seenKeys[proci] >> seenAt[proci];
         hitKeys.append(List<labelPair>(is));
@@ -143,6 +144,7 @@ void Foam::DecomposedExchange<CloudType>::gatherSpheres
         spheres.keys.append(keys);
         spheres.xEnd.append(xEnd);
         spheres.cellOf.append(cellOf);
+        spheres.appeared.append(appeared);
         spheres.procOf.resize(spheres.spheres.size(), proci);
         for (const label i : exported)
         {

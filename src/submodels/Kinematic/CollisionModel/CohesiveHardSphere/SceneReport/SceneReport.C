@@ -231,6 +231,7 @@ Foam::dictionary Foam::SceneReport<CloudType>::measured() const
     dict.add("collisions", collisions_);
     dict.add("agglomerations", agglomerations_);
     dict.add("cappedContacts", capped_);
+    dict.add("initialOverlaps", initialOverlaps_);
 
     const scalar perParticleStep =
         particleSteps_ > 0 ? 2*collisions_/particleSteps_ : 0;
@@ -283,6 +284,7 @@ Foam::SceneReport<CloudType>::SceneReport
     collisions_(0),
     agglomerations_(0),
     capped_(0),
+    initialOverlaps_(0),
     approachSpeed_(0)
 {}
 
@@ -317,6 +319,7 @@ void Foam::SceneReport<CloudType>::step
     collisions_ += counts.collisions;
     agglomerations_ += counts.agglomerations;
     capped_ += counts.capped;
+    initialOverlaps_ += counts.initialOverlaps;
     approachSpeed_ += counts.approachSpeed;
 }
 
@@ -345,6 +348,13 @@ void Foam::SceneReport<CloudType>::write
         "collisions per particle per step", perStep, "",
         capped_ ? "capped contacts: inelastic collapse"
       : perStep < 1 ? "no collapse" : "many per step: dense or collapsing"
+    );
+    say
+    (
+        "pairs overlapping where they started", initialOverlaps_, "",
+        initialOverlaps_
+      ? "a set-up that does not keep particles apart (initialOverlaps)"
+      : "none"
     );
     say
     (
@@ -386,6 +396,13 @@ void Foam::SceneReport<CloudType>::write
                 << capped_ << " contacts were skipped at the cap of "
                 << stepCollisions::maxCollisionsPerSphere << " collisions"
                 << " per particle and step: an inelastic collapse." << endl;
+        }
+        if (initialOverlaps_)
+        {
+            WarningInFunction
+                << initialOverlaps_ << " pairs of particles overlapped where"
+                << " they started (initialOverlaps): a set-up that does not"
+                << " keep particles apart." << endl;
         }
     }
 

@@ -35,7 +35,9 @@ Description
       particles' youngsModulus and poissonsRatio of the cloud's
       constantProperties) against the mean free time: a hard sphere's
       collisions are binary and instantaneous, which warns above 0.1;
-    - contacts skipped by the inelastic-collapse cap, which warns.
+    - contacts skipped by the inelastic-collapse cap, which warns;
+    - pairs of particles that overlapped where they started (counted with
+      initialOverlaps warn or resolve), which warns.
 
 Usage
     Made by collisionModel cohesiveHardSphere, which has no keywords for
@@ -117,6 +119,7 @@ private:
         label collisions_;
         label agglomerations_;
         label capped_;
+        label initialOverlaps_;
         scalar approachSpeed_;
 
 

@@ -10,22 +10,101 @@ License
 #include "cellOccupancy.H"
 #include "compensatedSum.H"
 #include "clearWithRoom.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::SphereGather<CloudType>::checkParcel(const parcelType& p) const
+void Foam::SphereGather<CloudType>::stop
+(
+    const parcelType& p,
+    const point& x,
+    const std::string& what,
+    const std::string& fix
+) const
 {
+    FatalErrorInFunction
+        << "collisionModel cohesiveHardSphere of cloud " << cloud_.name()
+        << ": the particle (origProc " << p.origProc() << ", origId "
+        << p.origId() << ") at " << x << ' ' << what.c_str() << ". "
+        << fix.c_str() << nl << exit(FatalError);
+}
+
+
+template<class CloudType>
+void Foam::SphereGather<CloudType>::checkParcel
+(
+    const parcelType& p,
+    const point& x
+) const
+{
+    // One test of each kind passes for every valid parcel: the messages
+    // are made only for a bad one. Vectors are tested by component, below
+    // a bound whose square does not overflow (FOAM_SIGFPE traps that)
+    auto bounded = [](const vector& v, const scalar scale)
+    {
+        const scalar bound = 1e150*scale;
+        return mag(v.x()) < bound && mag(v.y()) < bound && mag(v.z()) < bound;
+    };
+    const scalar d = p.d();
+    const scalar rho = p.rho();
+    const bool valid =
+        mag(p.nParticle() - 1) <= 1e-9
+     && d > 0 && d < GREAT
+     && rho > 0 && rho < GREAT
+     && bounded(x, 1)
+     && bounded(p.U(), 1)
+     && bounded(p.angularMomentum(), p.momentOfInertia());
+    if (valid)
+    {
+        return;
+    }
+
+    OStringStream value;
     if (mag(p.nParticle() - 1) > 1e-9)
     {
-        FatalErrorInFunction
-            << "collisionModel cohesiveHardSphere of cloud "
-            << cloud_.name() << ": a parcel at " << p.position()
-            << " carries nParticle = " << p.nParticle() << " particles."
-            << " Every parcel must be one particle: inject with"
-            << " parcelBasisType fixed and nParticle 1." << nl
-            << exit(FatalError);
+        value << "carries nParticle = " << p.nParticle() << " particles";
+        stop
+        (
+            p, x, value.str(),
+            "Every parcel must be one particle: inject with parcelBasisType"
+            " fixed and nParticle 1."
+        );
     }
+    if (!(d > 0 && d < GREAT))
+    {
+        value << "has diameter d = " << d << " m";
+        stop
+        (
+            p, x, value.str(),
+            "Every particle needs a positive, finite diameter: check the"
+            " injection's sizes (its sizeDistribution, or the d of its"
+            " table of particles) and their units."
+        );
+    }
+    if (!(rho > 0 && rho < GREAT))
+    {
+        value << "has density rho = " << rho << " kg/m3";
+        stop
+        (
+            p, x, value.str(),
+            "Every particle needs a positive, finite density: check rho0 of"
+            " the cloud's constantProperties, or the rho of the injection's"
+            " table of particles."
+        );
+    }
+    value << "has position " << x << " m, velocity " << p.U()
+        << " m/s and angular momentum " << p.angularMomentum()
+        << " kg m2/s (moment of inertia " << p.momentOfInertia()
+        << " kg m2), not all finite (each component of the position, the"
+        << " velocity and the spin below 1e150)";
+    stop
+    (
+        p, x, value.str(),
+        "Where the particle was injected so, check the injection's values;"
+        " where it was finite before, the fluid or the forces upstream of"
+        " the collisions diverged."
+    );
 }
 
 
@@ -44,12 +123,39 @@ Foam::SphereGather<CloudType>::SphereGather
     parcels_(),
     keysBefore_(),
     idMark_(Pstream::nProcs(), 0),
+    firstStep_(true),
+    checkedCount_(-1),
     cellStart_(),
     cellOrder_()
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::SphereGather<CloudType>::checkInjected() const
+{
+    // Most steps inject nothing
+    const label count = particle::particleCount_;
+    if (count == checkedCount_)
+    {
+        return;
+    }
+    const label proci = Pstream::myProcNo();
+    for (const parcelType& p : cloud_)
+    {
+        if
+        (
+            checkedCount_ < 0
+         || (p.origProc() == proci && p.origId() >= checkedCount_)
+        )
+        {
+            checkParcel(p, p.position());
+        }
+    }
+    checkedCount_ = count;
+}
+
 
 template<class CloudType>
 void Foam::SphereGather<CloudType>::markParticleIds()
@@ -89,12 +195,7 @@ void Foam::SphereGather<CloudType>::undoInjectionMove(const scalar dt)
     bool moved = false;
     for (parcelType& p : cloud_)
     {
-        if
-        (
-            p.origProc() < idMark_.size()
-         && p.origId() >= idMark_[p.origProc()]
-         && p.age() > dt*(1 + 1e-9)
-        )
+        if (injected(p) && p.age() > dt*(1 + 1e-9))
         {
             mover_.add(p, -p.U()*dt);
             p.age() -= dt;
@@ -152,6 +253,7 @@ void Foam::SphereGather<CloudType>::gather
     spheres.xEnd.setSize(n);
     spheres.procOf.setSize(n, proci);
     spheres.cellOf.setSize(n);
+    spheres.appeared.setSize(n);
     keysBefore_.setSize(n);
 
     // The mesh's entries of a parcel's position depend on each other
@@ -198,7 +300,6 @@ void Foam::SphereGather<CloudType>::gather
             ++pointsLead;
         }
         parcels_[k] = &p;
-        checkParcel(p);
 
         const point x(position(p));
         if (checkPositions && x != p.position())
@@ -207,14 +308,7 @@ void Foam::SphereGather<CloudType>::gather
                 << "tetPositions gives " << x << " for the parcel at "
                 << p.position() << exit(FatalError);
         }
-        if (!std::isfinite(magSqr(x)) || !std::isfinite(magSqr(p.U())))
-        {
-            FatalErrorInFunction
-                << "collisionModel cohesiveHardSphere of cloud "
-                << cloud_.name() << ": a parcel at " << x << " has velocity "
-                << p.U() << " (the fluid or the forces upstream of the"
-                << " collisions diverged)" << nl << exit(FatalError);
-        }
+        checkParcel(p, x);
         const labelPair key(p.origProc(), p.origId());
 
         const stepCollisions::sphere s
@@ -232,10 +326,12 @@ void Foam::SphereGather<CloudType>::gather
         spheres.keys[k] = key;
         spheres.xEnd[k] = x;
         spheres.cellOf[k] = p.cell();
+        spheres.appeared[k] = isNew(p, dt) ? max(dt - p.age(), scalar(0)) : -1;
         keysBefore_[k] = key;
         ++k;
     }
     spheres.mass = mass.value();
+    firstStep_ = false;
 
     if (!Pstream::parRun())
     {
@@ -253,7 +349,7 @@ void Foam::SphereGather<CloudType>::gather
         }
         else
         {
-            spheres.noneHandedOff();
+            spheres.resetPathChanged();
         }
     }
 }

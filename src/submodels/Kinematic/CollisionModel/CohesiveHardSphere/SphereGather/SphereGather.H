@@ -14,8 +14,12 @@ Description
     over the step, x - U dt, with its key (origProc, origId), and the
     periodic images of an undecomposed run from InteractionLists alone.
 
-    Every parcel must be one particle (nParticle 1), and a non-finite
-    position or velocity stops the run.
+    Every parcel is checked as it is gathered, each step: one particle
+    (nParticle 1), a positive and finite diameter and density, a finite
+    position, velocity and spin; a bad one stops the run, naming it
+    (origProc, origId, position) and the fix. The spheres that are new
+    (injected in the step, or read at the start of a case) are marked, for
+    the check of initial overlaps.
 
     A parcel injected in the step, which v1912 moves in its injection and
     again with the cloud, is first moved back by that second move
@@ -86,6 +90,13 @@ private:
         //  the end of the previous step: parcels of a higher origId are new
         labelList idMark_;
 
+        //- Whether no step has been gathered yet in this run
+        bool firstStep_;
+
+        //- This processor's particle counter at the last checkInjected
+        //  (-1: none yet)
+        mutable label checkedCount_;
+
         //- The particles cell by cell, for the referred cells
         labelList cellStart_;
         labelList cellOrder_;
@@ -93,8 +104,39 @@ private:
 
     // Private Member Functions
 
-        //- Stop on parcels of more than one particle
-        void checkParcel(const parcelType& p) const;
+        //- Stop the run on a bad particle, naming it, what is wrong and
+        //  the fix
+        void stop
+        (
+            const parcelType& p,
+            const point& x,
+            const std::string& what,
+            const std::string& fix
+        ) const;
+
+        //- Stop on a parcel that is not one particle, a diameter or
+        //  density that is not positive and finite, or a position,
+        //  velocity or spin that is not finite
+        void checkParcel(const parcelType& p, const point& x) const;
+
+        //- Whether the parcel was injected in this step: its origId beyond
+        //  its processor's counter at the previous step (a parcel from a
+        //  processor this run does not have, a restart on fewer, was not)
+        bool injected(const parcelType& p) const
+        {
+            return
+                p.origProc() < idMark_.size()
+             && p.origId() >= idMark_[p.origProc()];
+        }
+
+        //- Whether the parcel is new: injected in the step, or, in the
+        //  run's first step, read at the start of a case (no older than the
+        //  step: a restart's particles are older, and a case's ids may start
+        //  at the counter its uniform properties give)
+        bool isNew(const parcelType& p, const scalar dt) const
+        {
+            return injected(p) || (firstStep_ && p.age() <= dt*(1 + 1e-9));
+        }
 
 
 public:
@@ -121,6 +163,11 @@ public:
         {
             return keysBefore_;
         }
+
+        //- Check the parcels this processor injected since the last call
+        //  (at the first, every parcel), before the cloud moves them: a
+        //  bad one would otherwise meet the forces first
+        void checkInjected() const;
 
         //- Remember each processor's particle counter (collective)
         void markParticleIds();

@@ -21,6 +21,7 @@ void Foam::stepSpheres::clear(const label nSpheres)
     clearWithRoom(xEnd, nSpheres);
     clearWithRoom(procOf, nSpheres);
     clearWithRoom(cellOf, nSpheres);
+    clearWithRoom(appeared, nSpheres);
     images.clear();
     mass = 0;
     rMax = 0;
@@ -28,9 +29,9 @@ void Foam::stepSpheres::clear(const label nSpheres)
 }
 
 
-void Foam::stepSpheres::noneHandedOff()
+void Foam::stepSpheres::resetPathChanged()
 {
-    handedOff = boolList(spheres.size(), false);
+    pathChanged = boolList(spheres.size(), false);
 }
 
 
@@ -43,7 +44,7 @@ void Foam::stepSpheres::unMirror
     const scalar dt
 )
 {
-    noneHandedOff();
+    resetPathChanged();
     if (hitKeys.empty())
     {
         return;
@@ -86,7 +87,7 @@ void Foam::stepSpheres::unMirror
     {
         stepCollisions::sphere& s = spheres[iter.key()];
         s.x = iter.val() - s.U*dt;
-        handedOff[iter.key()] = true;
+        pathChanged[iter.key()] = true;
     }
 }
 

@@ -59,6 +59,11 @@ public:
         DynamicList<label> procOf;
         DynamicList<label> cellOf;
 
+        //- When in the step each new sphere appeared (injected in the
+        //  step: deltaT less its age; read at the start of a case: 0), -1
+        //  for the others
+        DynamicList<scalar> appeared;
+
         //- Periodic images
         DynamicList<stepCollisions::image> images;
 
@@ -71,9 +76,10 @@ public:
         //- Index of the first sphere of each processor, and the total
         labelList offsets;
 
-        //- Spheres whose paths the tracking reflected at a wall (their
+        //- Spheres whose paths changed before the step's events: reflected
+        //  at a wall by the tracking, or moved off an initial overlap (their
         //  outcome is applied even when no collision changes them)
-        boolList handedOff;
+        boolList pathChanged;
 
 
     // Member Functions
@@ -81,8 +87,8 @@ public:
         //- Empty, with room for nSpheres
         void clear(const label nSpheres);
 
-        //- No sphere handed off
-        void noneHandedOff();
+        //- No sphere's path changed
+        void resetPathChanged();
 
         //- Undo the reflections of the tracking's wall hits (the hit
         //  spheres' keys, step fractions, points and wall normals): the
