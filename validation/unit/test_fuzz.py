@@ -46,17 +46,16 @@ cores. On failure each case is named by the calculator input that
 reproduces it (a wall hit with the hits before it in its call: the rough
 walls' tilts are one stream); on success nothing is printed.
 
-Defects the fuzz found are kept out of its draws, or exempted where it
-meets them, and each is an expected failure (xfail, strict) at the end of
-the module with its smallest reproducing input: a dictionary where a scalar
-or word belongs, and walls or constantProperties that are not dictionaries
-(an abort with a stack trace); patches or a patch override that are not
-dictionaries (ignored silently); coefficients of extreme magnitude that the
-readers accept (sigFpe in the cohesion laws); a number beyond the double
-range (sigFpe in OpenFOAM's parser); a rough wall's capture with deposition
-off, which gives the particle energy (exempted in the fuzz); the round-off
-of the repeats in an agglomerate (scaled as above); the calculator's unknown
-entries (ignored silently); and the paper's documented energy gain. The
+The defects the fuzz found and that are mended have tests of their own at
+the end of the module, with their smallest reproducing inputs: a dictionary
+where a scalar or word belongs, walls, constantProperties, patches or a
+patch override that are not dictionaries, a rough wall's capture with
+deposition off (which gave the particle energy), the calculator's unknown
+entries. Those left are kept out of the draws and are expected failures
+(xfail, strict) with their reproducers: coefficients of extreme magnitude
+that the readers accept (sigFpe in the cohesion laws); a number beyond the
+double range (sigFpe in OpenFOAM's parser); the round-off of the repeats in
+an agglomerate (scaled as above); and the paper's documented energy gain. The
 valid draws stay within magnitudes where the laws' arithmetic holds (E 1e5
 to 1e13 Pa, A up to 1e-17 J, Dc 1e-11 to 1e-8 m, Jnc up to 1e-6 N s).
 """
@@ -688,9 +687,6 @@ def check_hit(coeffs, h, r, stats):
     if not deposit and E1 > E0 + Etol:
         if w["cohesion"] == "hamakerContact" and r["repeats"] > 0 and not captured:
             stats["documented energy gain"] += 1
-        elif (captured and not smooth and w["cohesion"] in ("hamakerContact", "constantImpulse")):
-            # A defect: test_fuzz_rough_wall_capture_gains_energy
-            stats["rough wall capture energy gain"] += 1
         else:
             bad.append("kinetic energy gained: %.17g -> %.17g (%.3g)" % (E0, E1, E1 / E0 - 1))
     stats["deposit" if deposit else r["outcome"]] += 1
@@ -967,8 +963,7 @@ def grazing(entry):
 def run_entry_calls(calls, field, check):
     stats = {"bounce": 0, "agglomerate": 0, "captured": 0, "deposit": 0, "refused": 0,
              "documented energy gain": 0, "agglomerate after repeats": 0,
-             "agglomerate after repeats, momentum beyond the strict 1e-12": 0,
-             "rough wall capture energy gain": 0}
+             "agglomerate after repeats, momentum beyond the strict 1e-12": 0}
     kinds = {}
     failures = []
     outcomes = parallel(lambda c: run_batch(c[0], c[1], [e for _, e, _ in c[2]], field), calls)
@@ -1106,13 +1101,10 @@ def with_(base, **changes):
     return d
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "defect: a dictionary where a scalar or word belongs makes OpenFOAM's "
-    "dictionaryEntry::stream() abort (SIGABRT, 'FOAM aborting', a stack trace) "
-    "instead of a FatalIOError: coeffReaders' getScalar/getSwitch/getChoice and "
-    "cohesionModel::New read it unchecked"))
 @pytest.mark.parametrize("where", ["e", "cohesion", "hamakerContactCoeffs.A"])
-def test_fuzz_dictionary_for_a_primitive_aborts(where):
+def test_fuzz_dictionary_for_a_primitive_is_named(where):
+    """A dictionary where a scalar or word belongs: a FatalIOError naming
+    the keyword (OpenFOAM's reader alone aborts with a stack trace)."""
     c = copy.deepcopy(PAPER)
     if "." in where:
         law, key = where.split(".")
@@ -1123,13 +1115,10 @@ def test_fuzz_dictionary_for_a_primitive_aborts(where):
     assert clear_error_or_finite(input_text(c, None, [PAPER_PAIR]), key) == "error"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "defect: walls, patches, a patch override or constantProperties that is "
-    "not a dictionary: walls and constantProperties abort the calculator "
-    "(primitiveEntry::dict(), a stack trace; the cloud's findDict runs without "
-    "walls), patches and a patch override are ignored silently"))
 @pytest.mark.parametrize("what", ["walls", "constantProperties", "patches", "lowerWall"])
-def test_fuzz_walls_that_is_not_a_dictionary_aborts(what):
+def test_fuzz_walls_that_is_not_a_dictionary_is_named(what):
+    """walls, constantProperties, patches or a patch override that is not a
+    dictionary: a FatalIOError naming it."""
     walls = copy.deepcopy(STEEL_WALLS)
     material = QUARTZ
     hit = dict(DOWN_HIT, patch="lowerWall")
@@ -1172,13 +1161,11 @@ def kinetic(m, d, U, omega):
     return 0.5 * m * U @ U + 0.5 * 0.4 * m * (d / 2) ** 2 * omega @ omega
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "defect: a rough wall that captures a particle with deposition off gives "
-    "it energy: the capturing exchange leaves it approaching the virtual wall "
-    "by up to Jn,c/m, and only the approach to the real wall is removed, so "
-    "the rest slides along the wall (10 um quartz, steel, 5 degrees, 1 mm/s: "
-    "75 times its kinetic energy; cohesiveHardSphereWallLaw::collide)"))
-def test_fuzz_rough_wall_capture_gains_energy():
+def test_fuzz_rough_wall_capture_gains_no_energy():
+    """A rough wall that captures a particle with deposition off: the
+    approach its capturing exchange left to the virtual wall goes with the
+    real wall's (10 um quartz, steel, 5 degrees, 1 mm/s: it gained 75 times
+    its kinetic energy before)."""
     walls = with_(STEEL_WALLS, roughness=5.0, seed="1")
     hit = cc.wall_hit(10e-6, (0, -1, 0), (0, -1e-3, 0))
     (r,) = results_of(call(input_text(with_(PAPER, walls=walls), QUARTZ, [], [hit]))[1])
@@ -1209,12 +1196,10 @@ def test_fuzz_agglomerate_after_repeats_keeps_their_round_off():
     assert norm(2 * m * r["U"] - P0) <= TOL_MOMENTUM * norm(P0)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "defect of the calculator (src/noLink): entries it does not know are "
-    "ignored silently: a misspelt list name ('pair' for 'pairs': no output, "
-    "exit 0) or a key of a pair or wall hit ('Omega1')"))
 @pytest.mark.parametrize("what", ["list", "pair key"])
-def test_fuzz_calculator_ignores_unknown_entries(what):
+def test_fuzz_calculator_names_unknown_entries(what):
+    """A misspelt list name ('pair' for 'pairs') or an unknown key of a pair
+    or wall hit ('Omega1') stops the calculator with an error naming it."""
     if what == "list":
         text = input_text(PAPER, None, [PAPER_PAIR]).replace("\npairs\n", "\npair\n")
     else:

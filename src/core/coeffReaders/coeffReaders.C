@@ -90,6 +90,23 @@ static void checkInRange
 } // End namespace Foam
 
 
+void Foam::coeffReaders::checkPrimitive
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const entry* e = dict.findEntry(key, keyType::LITERAL);
+    if (e && e->isDict())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Bad value of keyword '" << key << "' in dictionary "
+            << dict.name() << ": " << key << " is a dictionary where a"
+            << " single value belongs" << nl << exit(FatalIOError);
+    }
+}
+
+
 Foam::scalar Foam::coeffReaders::getScalar
 (
     const dictionary& dict,
@@ -97,6 +114,7 @@ Foam::scalar Foam::coeffReaders::getScalar
     const range& r
 )
 {
+    checkPrimitive(dict, key);
     const scalar value = dict.get<scalar>(key, keyType::LITERAL);
     checkInRange(dict, key, value, r);
     return value;
@@ -111,6 +129,7 @@ Foam::scalar Foam::coeffReaders::getScalarOrDefault
     const range& r
 )
 {
+    checkPrimitive(dict, key);
     const scalar value = dict.getOrDefault<scalar>(key, deflt, keyType::LITERAL);
     checkInRange(dict, key, value, r);
     return value;
@@ -138,6 +157,7 @@ void Foam::coeffReaders::checkKeys
 
 bool Foam::coeffReaders::getSwitch(const dictionary& dict, const word& key)
 {
+    checkPrimitive(dict, key);
     const word str(dict.get<word>(key, keyType::LITERAL));
     const Switch sw(str, true);
 

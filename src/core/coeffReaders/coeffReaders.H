@@ -87,6 +87,10 @@ scalar getScalarOrDefault
 //- Required on/off keyword (on/off, yes/no, true/false)
 bool getSwitch(const dictionary& dict, const word& key);
 
+//- Stop where key holds a dictionary and a single value belongs (OpenFOAM's
+//  reader would abort with a stack trace)
+void checkPrimitive(const dictionary& dict, const word& key);
+
 //- Stop on a keyword of dict that is not one of allowed (a misspelt
 //  optional keyword would otherwise fall back to its default unseen)
 void checkKeys(const dictionary& dict, const wordList& allowed);
@@ -100,6 +104,7 @@ EnumType getChoice
     const Enum<EnumType>& choices
 )
 {
+    checkPrimitive(dict, key);
     const word str(dict.get<word>(key, keyType::LITERAL));
 
     if (!choices.found(str))

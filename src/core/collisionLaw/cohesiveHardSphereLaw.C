@@ -70,6 +70,15 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
         allowed.append(law + "Coeffs");
     }
     coeffReaders::checkKeys(coeffs, allowed);
+
+    const entry* walls = coeffs.findEntry("walls", keyType::LITERAL);
+    if (walls && !walls->isDict())
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Bad value of keyword 'walls' in dictionary " << coeffs.name()
+            << ": walls must be a dictionary, the wall law's" << nl
+            << exit(FatalIOError);
+    }
 }
 
 

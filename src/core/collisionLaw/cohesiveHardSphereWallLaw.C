@@ -19,6 +19,7 @@ void Foam::cohesiveHardSphereWallLaw::checkParticleMaterial
     const dictionary& material
 )
 {
+    coeffReaders::checkPrimitive(pairCoeffs, "cohesion");
     const word law(pairCoeffs.get<word>("cohesion", keyType::LITERAL));
     const dictionary* lawDict =
         pairCoeffs.findDict(law + "Coeffs", keyType::LITERAL);
@@ -40,6 +41,7 @@ void Foam::cohesiveHardSphereWallLaw::checkParticleMaterial
             continue;
         }
         const scalar pair = lawDict->get<scalar>(key.first(), keyType::LITERAL);
+        coeffReaders::checkPrimitive(material, key.second());
         const scalar cloud =
             material.get<scalar>(key.second(), keyType::LITERAL);
         if (mag(pair - cloud) > 1e-9*max(mag(pair), mag(cloud)))
@@ -129,19 +131,31 @@ Foam::dictionary Foam::cohesiveHardSphereWallLaw::coeffsFor
     dictionary coeffs(walls);
     coeffs.remove("patches");
 
-    const dictionary* patches = walls.findDict("patches", keyType::LITERAL);
-    if (!patches)
+    const entry* patchesEntry = walls.findEntry("patches", keyType::LITERAL);
+    if (!patchesEntry)
     {
         return coeffs;
     }
+    if (!patchesEntry->isDict())
+    {
+        FatalIOErrorInFunction(walls)
+            << "Bad value of keyword 'patches' in dictionary " << walls.name()
+            << ": patches must be a dictionary of overrides by wall patch"
+            << " or group" << nl << exit(FatalIOError);
+    }
+    const dictionary* patches = &patchesEntry->dict();
 
     // Every override is checked, used here or not
     for (const entry& e : *patches)
     {
-        if (e.isDict())
+        if (!e.isDict())
         {
-            coeffReaders::checkKeys(e.dict(), keywords(false));
+            FatalIOErrorInFunction(*patches)
+                << "Bad entry '" << e.keyword() << "' in dictionary "
+                << patches->name() << ": an override must be a dictionary of"
+                << " the wall law's keywords" << nl << exit(FatalIOError);
         }
+        coeffReaders::checkKeys(e.dict(), keywords(false));
     }
 
     const dictionary* over = patches->findDict(patchName, keyType::LITERAL);
@@ -252,10 +266,8 @@ Foam::cohesiveHardSphereWallLaw::collide
             << "A rough wall needs its deviates" << exit(FatalError);
     }
 
-    outcome result
-    (
-        exchanges(p, roughness_ > 0 ? virtualNormal(p, n, *deviates) : n)
-    );
+    vector nLast(roughness_ > 0 ? virtualNormal(p, n, *deviates) : n);
+    outcome result(exchanges(p, nLast));
 
     // A virtual wall may leave the particle approaching the real one: it
     // meets another at once
@@ -271,10 +283,8 @@ Foam::cohesiveHardSphereWallLaw::collide
             result.p.U -= 2*(result.p.U & n)*n;
             break;
         }
-        const outcome next
-        (
-            exchanges(result.p, virtualNormal(result.p, n, *deviates))
-        );
+        nLast = virtualNormal(result.p, n, *deviates);
+        const outcome next(exchanges(result.p, nLast));
         result.captured = next.captured;
         result.add(next);
         result.repeats += next.repeats;
@@ -282,9 +292,20 @@ Foam::cohesiveHardSphereWallLaw::collide
     }
 
     // Held by the wall but not fixed to it: it keeps moving along the
-    // wall, no longer into it (a deposit stops where it touched)
+    // wall, no longer into it (a deposit stops where it touched). A rough
+    // wall's capturing exchange may leave it approaching the virtual wall
+    // it met (by up to Jn,c/m): that approach goes first, or removing the
+    // real wall's alone would leave it sliding faster than it came
     if (result.captured && !deposition_)
     {
+        if (roughness_ > 0)
+        {
+            const scalar uv = result.p.U & nLast;
+            if (uv > 0)
+            {
+                result.p.U -= uv*nLast;
+            }
+        }
         const scalar un = result.p.U & n;
         if (un > 0)
         {

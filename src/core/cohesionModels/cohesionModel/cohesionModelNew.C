@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cohesionModel.H"
+#include "coeffReaders.H"
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
@@ -22,6 +23,7 @@ Foam::autoPtr<Foam::cohesionModel> Foam::cohesionModel::New
     const dictionary* particleMaterial
 )
 {
+    coeffReaders::checkPrimitive(coeffs, "cohesion");
     const word lawName(coeffs.get<word>("cohesion", keyType::LITERAL));
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(lawName);

@@ -83,6 +83,11 @@ cohesiveHardSphereLaw::sphere readSphere
     const word& suffix
 )
 {
+    coeffReaders::checkKeys
+    (
+        pairDict,
+        {"d1", "d2", "rho1", "rho2", "x1", "x2", "U1", "U2", "omega1", "omega2"}
+    );
     const scalar d = getScalar(pairDict, "d" + suffix, above(0));
     const scalar rho = getScalar(pairDict, "rho" + suffix, above(0));
 
@@ -103,6 +108,7 @@ cohesiveHardSphereLaw::sphere readWallHit
     vector& n
 )
 {
+    coeffReaders::checkKeys(hitDict, {"d", "rho", "U", "omega", "n", "patch"});
     const scalar d = getScalar(hitDict, "d", above(0));
     const scalar rho = getScalar(hitDict, "rho", above(0));
 
@@ -168,6 +174,13 @@ int main(int argc, char *argv[])
     argList args(argc, argv);
     const dictionary dict(applicationIO::readDictFile(args));
 
+    // A misspelt list would otherwise collide nothing, silently
+    coeffReaders::checkKeys
+    (
+        dict,
+        {"FoamFile", "cohesiveHardSphereCoeffs", "constantProperties", "pairs",
+         "wallHits"}
+    );
     const dictionary& coeffs = dict.subDict("cohesiveHardSphereCoeffs");
     const cohesiveHardSphereLaw law(coeffs);
 
@@ -245,6 +258,13 @@ int main(int argc, char *argv[])
     {
         FatalIOErrorInFunction(coeffs)
             << "wallHits need a walls dictionary in " << coeffs.name() << nl
+            << exit(FatalIOError);
+    }
+    if (hits.size() && !dict.isDict("constantProperties"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "wallHits need a constantProperties dictionary (the particles'"
+            << " youngsModulus and poissonsRatio) in " << dict.name() << nl
             << exit(FatalIOError);
     }
 
