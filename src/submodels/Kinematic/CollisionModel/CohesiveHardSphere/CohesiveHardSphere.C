@@ -8,24 +8,7 @@ License
 
 #include "CohesiveHardSphere.H"
 #include "cellOccupancy.H"
-#include "coeffReaders.H"
-#include "OStringStream.H"
 #include "profiling.H"
-
-// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
-
-template<class CloudType>
-const Foam::Enum
-<
-    typename Foam::CohesiveHardSphere<CloudType>::overlapHandling
->
-Foam::CohesiveHardSphere<CloudType>::overlapHandlingNames
-({
-    { overlapHandling::error, "error" },
-    { overlapHandling::warn, "warn" },
-    { overlapHandling::resolve, "resolve" },
-});
-
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -53,147 +36,6 @@ void Foam::CohesiveHardSphere<CloudType>::updateRange
 )
 {
     range_.update(rMax, UMax, dt, walls_, *step_);
-}
-
-
-template<class CloudType>
-Foam::label Foam::CohesiveHardSphere<CloudType>::checkInitialOverlaps
-(
-    const scalar dt
-)
-{
-    const List<initialOverlaps::overlap> pairs
-    (
-        initialOverlaps::find
-        (
-            spheres_.spheres,
-            spheres_.images,
-            spheres_.appeared,
-            dt
-        )
-    );
-    if (pairs.empty())
-    {
-        return 0;
-    }
-
-    const word& cloud = this->owner().name();
-    auto describe = [&](OStringStream& os, const initialOverlaps::overlap& o)
-    {
-        const stepCollisions::sphere& a = spheres_.spheres[o.a];
-        const stepCollisions::sphere& b = spheres_.spheres[o.b];
-        os  << nl << "    (origProc origId) " << spheres_.keys[o.a] << " at "
-            << initialOverlaps::centre(a, o.t) << " and " << spheres_.keys[o.b]
-            << " at " << initialOverlaps::centre(b, o.t) + o.shift
-            << ": overlap " << o.depth << " m, "
-            << o.depth/(2*min(a.r, b.r)) << " of the smaller diameter";
-    };
-
-    // No normal to collide or separate them along, whatever the mode
-    for (const initialOverlaps::overlap& o : pairs)
-    {
-        if (initialOverlaps::coincident(spheres_.spheres, o))
-        {
-            OStringStream msg;
-            describe(msg, o);
-            FatalErrorInFunction
-                << "collisionModel cohesiveHardSphere of cloud " << cloud
-                << ": two particles start at one point:" << msg.str().c_str()
-                << nl << "Their contact has no normal. A particle injected"
-                << " twice (a table or positions file that lists it twice,"
-                << " or two injection models at one place) is the usual"
-                << " cause." << nl << exit(FatalError);
-        }
-    }
-
-    const label nShown = min(pairs.size(), label(10));
-    if (initialOverlaps_ == overlapHandling::error)
-    {
-        OStringStream msg;
-        for (label k = 0; k < nShown; ++k)
-        {
-            describe(msg, pairs[k]);
-        }
-        FatalErrorInFunction
-            << "collisionModel cohesiveHardSphere of cloud " << cloud << ": "
-            << pairs.size() << " pairs of particles overlap where they start"
-            << " (injected in this step, or read at the start of the case)"
-            << (pairs.size() > nShown ? "; the first 10:" : ":")
-            << msg.str().c_str() << nl
-            << "A cloud that starts overlapping is nearly always a set-up"
-            << " error: a table or positions file in the wrong units or"
-            << " reused, or a seeding that does not keep particles apart."
-            << " To collide them as they are, set initialOverlaps warn in "
-            << this->coeffDict().name() << "; to move them apart first,"
-            << " initialOverlaps resolve." << nl << exit(FatalError);
-    }
-
-    if (initialOverlaps_ == overlapHandling::warn)
-    {
-        OStringStream msg;
-        describe(msg, pairs[0]);
-        Info<< "    cohesiveHardSphere: " << pairs.size() << " pairs of"
-            << " particles overlap where they start (initialOverlaps warn:"
-            << " collided as they are); the first:" << msg.str().c_str()
-            << endl;
-        return pairs.size();
-    }
-
-    // Resolve: the start of each path moved, the path's end with it (the
-    // sphere's outcome moves the parcel there)
-    const label n = spheres_.spheres.size();
-    List<vector> moved(n, Zero);
-    const label passes = initialOverlaps::separate
-    (
-        spheres_.spheres,
-        spheres_.images,
-        spheres_.appeared,
-        dt,
-        moved
-    );
-    if (passes < 0)
-    {
-        FatalErrorInFunction
-            << "collisionModel cohesiveHardSphere of cloud " << cloud
-            << ": initialOverlaps resolve could not move " << pairs.size()
-            << " overlapping pairs apart in " << initialOverlaps::maxPasses
-            << " passes: the particles are packed too densely to lie apart"
-            << " where they start." << nl << exit(FatalError);
-    }
-    label nMoved = 0;
-    label farthest = -1;
-    for (label i = 0; i < n; ++i)
-    {
-        if (moved[i] != vector::zero)
-        {
-            ++nMoved;
-            spheres_.pathChanged[i] = true;
-            if (farthest < 0 || mag(moved[i]) > mag(moved[farthest]))
-            {
-                farthest = i;
-            }
-        }
-    }
-    Info<< "    cohesiveHardSphere: " << pairs.size() << " pairs of particles"
-        << " overlapped where they start (initialOverlaps resolve): "
-        << nMoved << " particles moved apart along their centre lines, in "
-        << passes << " passes, by at most " << mag(moved[farthest]) << " m ("
-        << spheres_.keys[farthest] << ')' << endl;
-    label listed = 0;
-    for (label i = 0; i < n && listed < nShown; ++i)
-    {
-        if (moved[i] != vector::zero)
-        {
-            Info<< "        " << spheres_.keys[i] << " moved by " << moved[i]
-                << " m" << endl;
-            ++listed;
-        }
-    }
-    if (nMoved > listed)
-    {
-        Info<< "        and " << nMoved - listed << " more" << endl;
-    }
-    return pairs.size();
 }
 
 
@@ -417,7 +259,7 @@ Foam::CohesiveHardSphere<CloudType>::eventsPhase(const scalar dt)
     // A decomposed run's events are the master's alone
     if (Pstream::master())
     {
-        const label overlaps = checkInitialOverlaps(dt);
+        const label overlaps = initialOverlaps_.check(spheres_, dt);
         stepCollisions::counts counts(runStep(dt));
         counts.initialOverlaps = overlaps;
         return counts;
@@ -502,16 +344,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     law_(this->coeffDict()),
-    initialOverlaps_
-    (
-        coeffReaders::getChoiceOrDefault
-        (
-            this->coeffDict(),
-            "initialOverlaps",
-            overlapHandlingNames,
-            overlapHandling::warn
-        )
-    ),
+    initialOverlaps_(this->coeffDict(), owner.name()),
     handOff_(dynamic_cast<wallInteraction*>(&owner.patchInteraction())),
     wallLaws_(*this, owner, handOff_ != nullptr),
     mover_(owner),

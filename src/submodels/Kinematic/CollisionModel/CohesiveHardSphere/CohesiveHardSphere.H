@@ -121,8 +121,8 @@ See also
 #include "CollisionModel.H"
 #include "cohesiveHardSphereLaw.H"
 #include "stepCollisions.H"
-#include "initialOverlaps.H"
 #include "stepSpheres.H"
+#include "initialOverlapHandling.H"
 #include "stepOutcome.H"
 #include "periodicTranslations.H"
 #include "ParcelMover.H"
@@ -155,16 +155,6 @@ public:
 
     typedef typename CloudType::parcelType parcelType;
 
-    //- What to do with particles that overlap where they start
-    enum class overlapHandling
-    {
-        error,
-        warn,
-        resolve
-    };
-
-    static const Enum<overlapHandling> overlapHandlingNames;
-
 
 private:
 
@@ -177,7 +167,7 @@ private:
         const cohesiveHardSphereLaw law_;
 
         //- What to do with particles that overlap where they start
-        const overlapHandling initialOverlaps_;
+        const initialOverlapHandling initialOverlaps_;
 
         //- The patch interaction model that hands the tracking's wall hits
         //  to this model (null when another is selected)
@@ -237,10 +227,6 @@ private:
 
         //- (Re)build the lists if the step's reach exceeds their range
         void updateRange(const scalar rMax, const scalar UMax, const scalar dt);
-
-        //- The pairs of which one is new that overlap where they start:
-        //  stop, say or separate them (initialOverlaps); their number
-        label checkInitialOverlaps(const scalar dt);
 
         //- Run the step on the spheres and sort what it does by processor
         stepCollisions::counts runStep(const scalar dt);
