@@ -41,11 +41,12 @@ def elastic_gas(directory):
 
 def walled_gas(directory):
     """A dense agglomerating gas of N spheres (the paper's law, cohesive,
-    spinning) between adhesive walls that deposit what they capture, at
-    twice the critical sticking speed: it bounces at first and agglomerates
-    and deposits as it cools."""
+    spinning) between adhesive walls, at twice the critical sticking speed:
+    it bounces at first and agglomerates as it cools; the bottom wall
+    deposits what it captures, the top one holds it in flight, so that
+    agglomerates fly, and meet the deposits, to the end."""
     coeffs = copy.deepcopy(materials.PAPER_COEFFS)
-    coeffs["walls"] = walls_with(deposition="on")
+    coeffs["walls"] = walls_with(deposition="on", patches={"top": {"deposition": "off"}})
     u = 0.1
     dt = 0.2 * D / u
     gas = _full_precision(hdg.make_case(
