@@ -386,8 +386,8 @@ BAD = [
     ("e", 0.0, "(0, 1]"),
     ("e", 1.5, "(0, 1]"),
     ("mu", -0.1, "[0, inf)"),
-    ("A", -1e-19, "[0, inf)"),
-    ("Dc", 0.0, "(0, inf)"),
+    ("A", -1e-19, "0 or [1e-25, 1e-16]"),
+    ("Dc", 0.0, "[1e-11, 1e-08]"),
     ("collisionResolutionSteps", 0.5, "[1, inf)"),
     ("forceRampTime", 0.0, "(0, inf)"),
 ]
@@ -448,7 +448,7 @@ def test_bad_switch_and_volume_factor(bad_case):
     assert_out_of_range(err, "volumeFactor", 0.0, "(0, inf)")
 
 
-@pytest.mark.parametrize("key,value,interval", [("youngsModulus", 0.0, "(0, inf)"),
+@pytest.mark.parametrize("key,value,interval", [("youngsModulus", 0.0, "[1000, 1e+13]"),
                                                  ("poissonsRatio", 0.5, "(-1, 0.5)")])
 def test_bad_material_stops_naming_constant_properties(bad_case, key, value, interval):
     err = solver_error(bad_case, **{key: value})

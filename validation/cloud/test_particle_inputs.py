@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from cohesivehs import readers
+from cohesivehs.foamfile import set_entries
 
 from support.inputs import D, N, RHO, box, fatal, overlapping_pair, rewrite, run
 
@@ -122,3 +123,19 @@ def test_bad_initial_overlaps_word_is_named(tmp_path):
     assert not ok
     text = fatal(log)
     assert "Bad value of keyword 'initialOverlaps'" in text and "ignore" in text, text
+
+
+@pytest.mark.parametrize("key, value, allowed", [
+    ("youngsModulus", 1e200, "[1000, 1e+13]"), ("poissonsRatio", 1.0, "(-1, 0.5)")])
+def test_material_the_scene_report_reads_is_checked(tmp_path, key, value, allowed):
+    """The cloud's constantProperties that only the scene report reads (its
+    Hertz contact time), with a pair law that has its own E: checked as the
+    laws check them, not overflowing E*^2 or dividing by 1 - nu^2 = 0."""
+    gas = box(tmp_path / "case")
+    props = os.path.join(gas["directory"], "constant", "kinematicCloudProperties")
+    set_entries(props, {key: repr(value)}, indented=True)
+    ok, log = run(gas)
+    assert not ok
+    text = fatal(log)
+    assert "Bad value of keyword '%s'" % key in text and "constantProperties" in text, text
+    assert "outside the allowed range " + allowed in text, text

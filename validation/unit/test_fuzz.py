@@ -52,12 +52,13 @@ where a scalar or word belongs, walls, constantProperties, patches or a
 patch override that are not dictionaries, a rough wall's capture with
 deposition off (which gave the particle energy), the calculator's unknown
 entries. Those left are kept out of the draws and are expected failures
-(xfail, strict) with their reproducers: coefficients of extreme magnitude
-that the readers accept (sigFpe in the cohesion laws); a number beyond the
-double range (sigFpe in OpenFOAM's parser); the round-off of the repeats in
-an agglomerate (scaled as above); and the paper's documented energy gain. The
-valid draws stay within magnitudes where the laws' arithmetic holds (E 1e5
-to 1e13 Pa, A up to 1e-17 J, Dc 1e-11 to 1e-8 m, Jnc up to 1e-6 N s).
+(xfail, strict) with their reproducers: a number beyond the double range
+(sigFpe in OpenFOAM's parser); the round-off of the repeats in an
+agglomerate (scaled as above); and the paper's documented energy gain. The
+valid draws span the whole ranges the readers accept, their ends included
+(E and youngsModulus 1e3 to 1e13 Pa, A 0 or 1e-25 to 1e-16 J, Dc 1e-11 to
+1e-8 m, Ct 0.01 to 100, Jnc 0 to 1 N s); the coefficients of extreme
+magnitude that overflowed the laws before those ranges are named errors.
 """
 import concurrent.futures
 import copy
@@ -74,6 +75,13 @@ import pytest
 from cohesivehs import calculator as cc
 
 SEED = 2028_5
+
+# The readers' closed ranges (lower, included, upper, included): doc/dictionary.md
+A = (1e-25, True, 1e-16, True)       # or 0
+E = (1e3, True, 1e13, True)          # and the particles' youngsModulus
+DC = (1e-11, True, 1e-8, True)
+CT = (1e-2, True, 1e2, True)
+JNC = (0.0, True, 1.0, True)
 
 # Tolerances (relative, see the module's docstring)
 TOL_MOMENTUM = 1e-12
@@ -152,19 +160,26 @@ def draw_poisson(rng):
     return float(rng.uniform(-0.99, 0.49))
 
 
+def within(rng, bounds):
+    """Log-uniform within a closed range, its ends a fifth of the draws."""
+    lo, _, hi, _ = bounds
+    u = rng.random()
+    return lo if u < 0.1 else hi if u < 0.2 else lu(rng, lo, hi)
+
+
 def draw_law_coeffs(rng, law):
-    """A valid <law>Coeffs (None for none), within the magnitudes where the
-    laws' arithmetic holds (beyond them: the xfail tests below)."""
+    """A valid <law>Coeffs (None for none), across the whole range that the
+    readers accept."""
     if law == "none":
         return None
     if law == "constantImpulse":
-        return {"Jnc": 0.0 if rng.random() < 0.1 else lu(rng, 1e-22, 1e-6)}
-    c = {"A": 0.0 if rng.random() < 0.1 else lu(rng, 1e-22, 1e-17),
-         "E": lu(rng, 1e5, 1e13), "nu": draw_poisson(rng)}
+        return {"Jnc": 0.0 if rng.random() < 0.1 else within(rng, (1e-22,) + JNC[1:])}
+    c = {"A": 0.0 if rng.random() < 0.1 else within(rng, A),
+         "E": within(rng, E), "nu": draw_poisson(rng)}
     if rng.random() < 0.5:
-        c["Dc"] = lu(rng, 1e-11, 1e-8)
+        c["Dc"] = within(rng, DC)
     if law == "hamakerContact" and rng.random() < 0.5:
-        c["Ct"] = lu(rng, 0.1, 10)
+        c["Ct"] = within(rng, CT)
     return c
 
 
@@ -234,7 +249,7 @@ def draw_material(rng, coeffs):
     them (the wall law requires the same), else any."""
     law = coeffs[coeffs["cohesion"] + "Coeffs"] if coeffs["cohesion"] in ("hamakerContact",
                                                                           "hertzDMT") else {}
-    return {"youngsModulus": law.get("E", lu(rng, 1e5, 1e13)),
+    return {"youngsModulus": law.get("E", within(rng, E)),
             "poissonsRatio": law.get("nu", draw_poisson(rng))}
 
 
@@ -701,17 +716,19 @@ def check_hit(coeffs, h, r, stats):
 INF = math.inf
 
 
-def scalar(lo, lo_in, hi=INF, hi_in=False, required=True):
-    return ("scalar", lo, lo_in, hi, hi_in, required)
+def scalar(lo, lo_in, hi=INF, hi_in=False, required=True, zero=False):
+    """A scalar keyword's range; zero: 0 is allowed beside it."""
+    return ("scalar", lo, lo_in, hi, hi_in, zero, required)
 
 
+A_RANGE = scalar(*A, zero=True)
+E_RANGE = scalar(*E)
+DC_RANGE = scalar(*DC, required=False)
 LAW_SPECS = {
-    "hamakerContact": {"A": scalar(0, True), "E": scalar(0, False), "nu": scalar(-1, False, 0.5),
-                       "Dc": scalar(0, False, required=False),
-                       "Ct": scalar(0, False, required=False)},
-    "hertzDMT": {"A": scalar(0, True), "E": scalar(0, False), "nu": scalar(-1, False, 0.5),
-                 "Dc": scalar(0, False, required=False)},
-    "constantImpulse": {"Jnc": scalar(0, True)},
+    "hamakerContact": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5),
+                       "Dc": DC_RANGE, "Ct": scalar(*CT, required=False)},
+    "hertzDMT": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE},
+    "constantImpulse": {"Jnc": scalar(*JNC)},
 }
 TYPOS = ("ee", "F", "Ctt", "roughnes", "tangentialcriterion", "cohesionModel", "agglomerate",
          "nu1", "Jn", "seeds", "deposit", "Hamaker", "youngsModulus", "walls2", "DC")
@@ -772,7 +789,7 @@ def sites(doc, hit_patch):
                 law_sites(P, over["cohesion"], required=False)
         out.append((("constantProperties",), ("dict", True)))
         if eff["cohesion"] in ("hamakerContact", "hertzDMT"):
-            out.append((("constantProperties", "youngsModulus"), scalar(0, False)))
+            out.append((("constantProperties", "youngsModulus"), E_RANGE))
             out.append((("constantProperties", "poissonsRatio"), scalar(-1, False, 0.5)))
     return out, checked
 
@@ -780,15 +797,19 @@ def sites(doc, hit_patch):
 def outside(rng, spec):
     """A value outside a scalar spec's range (never below 1e-250 in
     magnitude: OpenFOAM reads those as 0)."""
-    _, lo, lo_in, hi, hi_in, _ = spec
+    _, lo, lo_in, hi, hi_in, zero, _ = spec
     choices = []
     for b, inc, sign in ((lo, lo_in, -1), (hi, hi_in, 1)):
         if b == INF:
             continue
-        step = max(abs(b), 1.0)
+        step = abs(b) if b != 0 else 1.0
         choices += [b + sign * step * lu(rng, 1e-12, 1e-3), b + sign * step * lu(rng, 1, 1e30)]
+        if b > 0 and sign < 0:
+            choices.append(b * lu(rng, 1e-30, 1e-3))    # between 0 and the range
         if not inc:
             choices.append(float(b))
+    if zero:
+        choices = [c for c in choices if c != 0]
     return pick(rng, choices)
 
 
@@ -818,7 +839,18 @@ def mutate(rng, doc, hit_patch, prefer=None):
     """One bad change to a valid document: (doc, key it must name, what)."""
     doc = copy.deepcopy(doc)
     out, checked = sites(doc, hit_patch)
-    what = pick(rng, ("range", "range", "type", "type", "unknown", "missing", "mismatch"))
+    specs = [spec for path, spec in out if path[-1] == prefer]
+    if prefer is None:
+        what = "unknown"
+    elif not specs:
+        what = pick(rng, ("range", "range", "type", "type", "missing", "mismatch"))
+    else:
+        # a change that the preferred keyword can take, so that each is met
+        what = pick(rng, ("range", "range", "type") if specs[0][0] == "scalar" else ("type",))
+        if specs[0][-1] is True and rng.random() < 0.25:
+            what = "missing"
+        if prefer in ("youngsModulus", "poissonsRatio") and rng.random() < 0.25:
+            what = "mismatch"
     if prefer in ("walls", "constantProperties"):
         what = "missing"
     elif prefer == "seed":
@@ -927,7 +959,8 @@ def plan():
             if patch:
                 hits[0]["patch"] = patch
         pairs = [draw_pair(rng, "oblique") for _ in range(2)]
-        bad, key, what = mutate(rng, doc, patch, KEYWORDS[i // 2 % len(KEYWORDS)])
+        prefer = KEYWORDS[i // 2 % len(KEYWORDS)] if i % 8 != 7 else None
+        bad, key, what = mutate(rng, doc, patch, prefer)
         bad_calls.append((bad, key, what, pairs, hits))
     return pair_calls, wall_calls, bad_calls
 
@@ -1048,6 +1081,7 @@ def test_fuzz_bad_dictionaries(the_plan):
 
     # every keyword is among them (where the document has it, in turn)
     assert set(KEYWORDS) <= {key for _, key, _, _, _ in calls}
+    assert {w for _, _, w, _, _ in calls} == {"range", "type", "unknown", "missing", "mismatch"}
     failures = []
     for (doc, key, what, pairs, hits), (rc, out, err) in zip(calls, parallel(one, calls)):
         text = input_text(doc["cohesiveHardSphereCoeffs"], doc.get("constantProperties"),
@@ -1134,19 +1168,22 @@ def test_fuzz_walls_that_is_not_a_dictionary_is_named(what):
     assert clear_error_or_finite(text, what) == "error"
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "defect: coefficients of extreme magnitude that the readers accept "
-    "(E > 0, A >= 0, Dc > 0 to 1e300) end in sigFpe in the cohesion laws: "
-    "hamakerContact's sqr(E*) overflows above E = 2.7e154 Pa; hertzDMT's speed "
-    "unit, sqrt(F delta0/m*) with delta0 = (F/K)^(2/3), underflows to 0 below "
-    "A = 1e-167 J and the collision divides by it (thresholds for two 10 um "
-    "spheres at 0.1 m/s; hertzDMT's Dc fails outside 2e-54 to 2e64 m)"))
-@pytest.mark.parametrize("law,key,value", [("hamakerContact", "E", 1e155),
-                                           ("hertzDMT", "A", 1e-167)])
-def test_fuzz_extreme_coefficients_end_in_sigfpe(law, key, value):
+@pytest.mark.parametrize("law,key,value,allowed", [
+    ("hamakerContact", "E", 1e155, "[1000, 1e+13]"),
+    ("hamakerContact", "Ct", 1e300, "[0.01, 100]"),
+    ("hertzDMT", "A", 1e-167, "0 or [1e-25, 1e-16]"),
+    ("hertzDMT", "Dc", 2e-54, "[1e-11, 1e-08]")])
+def test_fuzz_extreme_coefficients_are_named(law, key, value, allowed):
+    """Coefficients of extreme magnitude, beyond which the laws' arithmetic
+    leaves the double range (hamakerContact's sqr(E*) above E = 2.7e154 Pa;
+    hertzDMT's speed unit below A = 1e-167 J or Dc = 2e-54 m, for two 10 um
+    spheres at 0.1 m/s): a FatalIOError naming the keyword and its range
+    (they ended in sigFpe before the readers had finite ranges)."""
     c = with_(PAPER, cohesion=law)
     c[law + "Coeffs"] = {"A": 1e-19, "E": 7e10, "nu": 0.16, key: value}
-    clear_error_or_finite(input_text(c, None, [PAPER_PAIR]), key)
+    rc, _, err = call(input_text(c, None, [PAPER_PAIR]))
+    assert error_problem(rc, err) is None, err
+    assert names(flat(err), key) and "outside the allowed range " + allowed in flat(err), err
 
 
 @pytest.mark.xfail(strict=True, reason=(

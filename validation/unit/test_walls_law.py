@@ -156,7 +156,7 @@ def error_of(coeffs, material=MATERIAL):
 
 @pytest.mark.parametrize("key,value,allowed", [
     ("e", 1.2, "[0, 1]"), ("f", -0.1, "[0, inf)"), ("roughness", -1, "[0, 90]"),
-    ("A", -1e-19, "[0, inf)"), ("E", 0.0, "(0, inf)"), ("nu", 0.5, "(-1, 0.5)"),
+    ("A", -1e-19, "0 or [1e-25, 1e-16]"), ("E", 0.0, "[1000, 1e+13]"), ("nu", 0.5, "(-1, 0.5)"),
 ])
 def test_bad_wall_values_name_keyword_value_and_range(key, value, allowed):
     msg = error_of(pair_coeffs(walls_with(**{key: value})))

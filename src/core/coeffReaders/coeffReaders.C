@@ -17,13 +17,19 @@ bool Foam::coeffReaders::range::contains(const scalar x) const
     // NaN fails every comparison, so it is never inside
     const bool aboveLower = lowerIncluded ? x >= lower : x > lower;
     const bool belowUpper = upperIncluded ? x <= upper : x < upper;
-    return aboveLower && belowUpper;
+    return (aboveLower && belowUpper) || (zeroIncluded && x == 0);
 }
 
 
 Foam::string Foam::coeffReaders::range::str() const
 {
+    // Round bounds, printed alike whatever the case's writePrecision
     OStringStream os;
+    os.precision(6);
+    if (zeroIncluded)
+    {
+        os  << "0 or ";
+    }
     os  << (lowerIncluded ? "[" : "(") << lower << ", ";
     if (upper >= GREAT)
     {
@@ -40,26 +46,33 @@ Foam::string Foam::coeffReaders::range::str() const
 Foam::coeffReaders::range
 Foam::coeffReaders::closed(const scalar lo, const scalar hi)
 {
-    return range{lo, true, hi, true};
+    return range{lo, true, hi, true, false};
 }
 
 
 Foam::coeffReaders::range Foam::coeffReaders::atLeast(const scalar lo)
 {
-    return range{lo, true, VGREAT, false};
+    return range{lo, true, VGREAT, false, false};
 }
 
 
 Foam::coeffReaders::range Foam::coeffReaders::above(const scalar lo)
 {
-    return range{lo, false, VGREAT, false};
+    return range{lo, false, VGREAT, false, false};
 }
 
 
 Foam::coeffReaders::range
 Foam::coeffReaders::open(const scalar lo, const scalar hi)
 {
-    return range{lo, false, hi, false};
+    return range{lo, false, hi, false, false};
+}
+
+
+Foam::coeffReaders::range
+Foam::coeffReaders::zeroOr(const scalar lo, const scalar hi)
+{
+    return range{lo, true, hi, true, true};
 }
 
 

@@ -46,17 +46,20 @@ namespace Foam
 namespace coeffReaders
 {
 
-//- An interval of allowed values; open or closed at either end
+//- An interval of allowed values; open or closed at either end, and
+//  optionally 0 beside it (a coefficient that is off at 0)
 struct range
 {
     scalar lower;
     bool lowerIncluded;
     scalar upper;
     bool upperIncluded;
+    bool zeroIncluded;
 
     bool contains(const scalar x) const;
 
-    //- As a mathematician writes it: [0, 1], (0, inf), (-1, 0.5)
+    //- As a mathematician writes it: [0, 1], (0, inf), (-1, 0.5),
+    //  0 or [1e-25, 1e-16]
     string str() const;
 };
 
@@ -71,6 +74,9 @@ range above(const scalar lo);
 
 //- (lo, hi)
 range open(const scalar lo, const scalar hi);
+
+//- 0 or [lo, hi]
+range zeroOr(const scalar lo, const scalar hi);
 
 //- Required scalar keyword within the range
 scalar getScalar(const dictionary& dict, const word& key, const range& r);

@@ -80,7 +80,7 @@ Foam::scalar Foam::cohesionModel::contactModulus
 
     using namespace coeffReaders;
     const scalar Ep =
-        getScalar(*particleMaterial, "youngsModulus", above(0));
+        getScalar(*particleMaterial, "youngsModulus", youngsModulusRange());
     const scalar nup =
         getScalar(*particleMaterial, "poissonsRatio", open(-1, 0.5));
 

@@ -57,6 +57,7 @@ See also
 #include "dictionary.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
+#include "coeffReaders.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,6 +95,29 @@ public:
         //- Largest Tabor parameter for which rigid (DMT) adhesion holds
         //  (Johnson & Greenwood 1997: DMT below 0.1, JKR above 5)
         static constexpr scalar maxDMTTabor = 0.1;
+
+        //- The magnitudes the laws accept, an order beyond the materials
+        //  in use at either end: beyond them a value is a slip of units,
+        //  and far beyond it the laws' arithmetic leaves the double range
+        //  (sqr(E*) above 1e154 Pa, hertzDMT's speed unit below 1e-167 J)
+
+            //- Young's modulus, gels to diamond: [1e3, 1e13] Pa
+            static coeffReaders::range youngsModulusRange()
+            {
+                return coeffReaders::closed(1e3, 1e13);
+            }
+
+            //- Hamaker constant, 0 for none: 0 or [1e-25, 1e-16] J
+            static coeffReaders::range hamakerRange()
+            {
+                return coeffReaders::zeroOr(1e-25, 1e-16);
+            }
+
+            //- Separation at contact, about an atom's: [1e-11, 1e-8] m
+            static coeffReaders::range contactSeparationRange()
+            {
+                return coeffReaders::closed(1e-11, 1e-8);
+            }
 
     //- The cohesive impulse of one collision
     struct impulse

@@ -35,7 +35,8 @@ Foam::cohesionModels::constantImpulse::constantImpulse
 {
     const dictionary& dict = coeffDict();
     coeffReaders::checkKeys(dict, {"Jnc"});
-    Jnc_ = coeffReaders::getScalar(dict, "Jnc", coeffReaders::atLeast(0));
+    // 1 N s stops a 1 kg sphere at 1 m/s: far beyond any cloud's sticking
+    Jnc_ = coeffReaders::getScalar(dict, "Jnc", coeffReaders::closed(0, 1));
 }
 
 

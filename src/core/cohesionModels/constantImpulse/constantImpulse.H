@@ -18,7 +18,7 @@ Usage
     cohesion        constantImpulse;
     constantImpulseCoeffs
     {
-        Jnc     1e-14;      // [N s], >= 0
+        Jnc     1e-14;      // [N s], [0, 1]
     }
     \endverbatim
 

@@ -42,14 +42,14 @@ Foam::cohesionModels::hamakerContact::hamakerContact
 
     checkKeys(dict, {"A", "E", "nu", "Dc", "Ct"});
 
-    A_ = getScalar(dict, "A", atLeast(0));
-    const scalar E = getScalar(dict, "E", above(0));
+    A_ = getScalar(dict, "A", hamakerRange());
+    const scalar E = getScalar(dict, "E", youngsModulusRange());
     const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
     EEff_ = contactModulus(E, nu, particleMaterial);
 
     // The paper fixes these two: 0.2 nm (Israelachvili) and 1.43
-    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
-    Ct_ = getScalarOrDefault(dict, "Ct", 1.43, above(0));
+    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
+    Ct_ = getScalarOrDefault(dict, "Ct", 1.43, closed(1e-2, 1e2));
 }
 
 

@@ -29,11 +29,11 @@ Usage
     cohesion        hamakerContact;
     hamakerContactCoeffs
     {
-        A       1e-19;      // Hamaker constant [J], >= 0
-        E       7e10;       // Young's modulus of the particles [Pa], > 0
+        A       1e-19;      // Hamaker constant [J], 0 or [1e-25, 1e-16]
+        E       7e10;       // Young's modulus of the particles [Pa], [1e3, 1e13]
         nu      0.16;       // Poisson ratio [-], in (-1, 0.5)
-        Dc      2e-10;      // surface separation at contact [m], > 0 (default)
-        Ct      1.43;       // contact-time coefficient [-], > 0 (default)
+        Dc      2e-10;      // surface separation at contact [m], [1e-11, 1e-8] (default)
+        Ct      1.43;       // contact-time coefficient [-], [0.01, 100] (default)
     }
     \endverbatim
 

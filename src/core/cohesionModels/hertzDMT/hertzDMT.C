@@ -303,14 +303,14 @@ Foam::cohesionModels::hertzDMT::hertzDMT
 
     checkKeys(dict, {"A", "E", "nu", "Dc"});
 
-    A_ = getScalar(dict, "A", atLeast(0));
-    const scalar E = getScalar(dict, "E", above(0));
+    A_ = getScalar(dict, "A", hamakerRange());
+    const scalar E = getScalar(dict, "E", youngsModulusRange());
     const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
     EEff_ = contactModulus(E, nu, particleMaterial);
-    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, above(0));
+    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
 
     // No finite damping gives e = 0
-    e_ = getScalar(coeffs, "e", range{0, false, 1, true});
+    e_ = getScalar(coeffs, "e", range{0, false, 1, true, false});
 
     noLoss_ = A_ == 0 || e_ == 1;
     if (noLoss_)

@@ -98,9 +98,18 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
     EEff_ = 0;
     if (cp.found("youngsModulus") && cp.found("poissonsRatio"))
     {
-        EEff_ =
-            cp.get<scalar>("youngsModulus")
-           /(2*(1 - sqr(cp.get<scalar>("poissonsRatio"))));
+        // Checked as the laws check them: the Hertz time divides by E*
+        EEff_ = cohesionModel::effectiveModulus
+        (
+            coeffReaders::getScalar
+            (
+                cp, "youngsModulus", cohesionModel::youngsModulusRange()
+            ),
+            coeffReaders::getScalar
+            (
+                cp, "poissonsRatio", coeffReaders::open(-1, 0.5)
+            )
+        );
     }
 
     const bool coupled = cloud_.solution().coupled();

@@ -61,10 +61,13 @@ Foam::PairHertzDMT<CloudType>::PairHertzDMT
     const dictionary& coeffs = this->coeffDict();
 
     // No finite damping gives e = 0
-    e_ = getScalar(coeffs, "e", range{0, false, 1, true});
+    e_ = getScalar(coeffs, "e", range{0, false, 1, true, false});
     mu_ = getScalar(coeffs, "mu", atLeast(0));
-    A_ = getScalar(coeffs, "A", atLeast(0));
-    Dc_ = getScalarOrDefault(coeffs, "Dc", 2e-10, above(0));
+    A_ = getScalar(coeffs, "A", cohesionModel::hamakerRange());
+    Dc_ = getScalarOrDefault
+    (
+        coeffs, "Dc", 2e-10, cohesionModel::contactSeparationRange()
+    );
     collisionResolutionSteps_ =
         getScalar(coeffs, "collisionResolutionSteps", atLeast(1));
     useEquivalentSize_ = getSwitch(coeffs, "useEquivalentSize");
@@ -81,7 +84,10 @@ Foam::PairHertzDMT<CloudType>::PairHertzDMT
 
     // The cloud's material, checked where it is given
     const dictionary& material = this->owner().constProps().dict();
-    const scalar E = getScalar(material, "youngsModulus", above(0));
+    const scalar E = getScalar
+    (
+        material, "youngsModulus", cohesionModel::youngsModulusRange()
+    );
     const scalar nu = getScalar(material, "poissonsRatio", open(-1, 0.5));
 
     EEff_ = cohesionModel::effectiveModulus(E, nu);
