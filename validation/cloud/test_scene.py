@@ -19,28 +19,9 @@ from cohesivehs.cases import gas as hdg
 from cohesivehs.theory import hard_sphere as hs
 
 from support.cloud import counters, set_entry
+from support.scenes import log_of, packed_bed, read_scene
 
-SOLVER = "icoUncoupledKinematicParcelFoam"
 RHO_F, NU_F = 1.2, 1.5e-5          # the template's fluid
-
-
-def read_scene(directory):
-    """The report's two blocks as dicts of floats (coupled as a word)."""
-    path = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere",
-                        "0", "scene")
-    with open(path) as fh:
-        text = fh.read()
-    blocks = {}
-    for name in ("scene", "measured"):
-        body = re.search(r"\b%s\s*\{([^{}]*)\}" % name, text).group(1)
-        blocks[name] = {k: (float(v) if re.fullmatch(r"[-+0-9.eE]+", v) else v)
-                        for k, v in re.findall(r"(\w+)\s+([^;\s]+);", body)}
-    return blocks["scene"], blocks["measured"]
-
-
-def log_of(directory):
-    with open(os.path.join(directory, "log." + SOLVER)) as fh:
-        return fh.read()
 
 
 def gas(directory, coeffs=None, rho_f=RHO_F, nu_f=NU_F, E=None, steps=100, n=400):
@@ -170,4 +151,83 @@ def test_contact_time_warning_follows_the_measured_ratio(tmp_path, E, warns):
     g = gas(tmp_path / "gas", E=E, steps=60, coeffs=dict(materials.PAPER_COEFFS, cohesion="none"))
     _, measured = read_scene(g["directory"])
     assert (measured["contactOverFreeTime"] > 0.1) == warns
-    assert ("contacts overlap in time" in log_of(g["directory"])) == warns
+    log = log_of(g["directory"])
+    assert ("contacts overlap in time" in log) == warns
+    # As the run goes: at the step that closes the first block of 100
+    # collisions (the jelly's ratio, 0.42 over the run, is four times the
+    # threshold: the block's 10% noise cannot hide it)
+    assert ("From step" in log) == warns
+    assert measured["contactVerdictStep"] == (first_block_step(g["directory"]) if warns else -1)
+    if warns:
+        assert "From step %d of this run" % measured["contactVerdictStep"] in log
+
+
+def first_block_step(directory):
+    """The step at which the cumulative collisions first reach the report's
+    block of 100 (the first block, from the run's first step)."""
+    c = counters(directory)
+    return int(np.argmax(c[:, 1] >= 100)) + 1
+
+
+def test_on_invalid_scene_stop_stops_at_the_verdict(tmp_path):
+    """onInvalidScene stop: the jelly gas stops at the step of the verdict
+    with a FatalError that says why and what the scene needs, its report
+    written there; warn (above) carries on to the end."""
+    coeffs = dict(materials.PAPER_COEFFS, cohesion="none", onInvalidScene="stop")
+    with pytest.raises(RuntimeError):
+        gas(tmp_path / "gas", E=1e3, steps=60, coeffs=coeffs)
+    directory = str(tmp_path / "gas")
+    log = " ".join(log_of(directory).split())
+    step = first_block_step(directory)
+    assert re.search(r"FOAM FATAL ERROR.*At step %d of this run .*contacts overlap in time.*"
+                     r"The scene needs a soft sphere \(collisionModel pairCollision\)\. "
+                     r"onInvalidScene stop: the run stops here" % step, log), log[-2000:]
+    _, measured = read_scene(directory)
+    assert measured["steps"] == step and measured["contactVerdictStep"] == step
+    assert len(counters(directory)) == step
+
+
+def test_bad_on_invalid_scene_word_is_named(tmp_path):
+    coeffs = dict(materials.PAPER_COEFFS, onInvalidScene="halt")
+    with pytest.raises(RuntimeError):
+        gas(tmp_path / "gas", steps=2, n=20, coeffs=coeffs)
+    log = " ".join(log_of(str(tmp_path / "gas")).split())
+    assert "Bad value of keyword 'onInvalidScene'" in log and "halt is not one of 2(warn stop)" in log
+
+
+
+@pytest.fixture(scope="module")
+def collapsed_bed(tmp_path_factory):
+    g = packed_bed(tmp_path_factory.mktemp("bed") / "case")
+    hdg.run_case(g["directory"])
+    return g, read_scene(g["directory"])[1], log_of(g["directory"])
+
+
+def test_inelastic_collapse_is_said_at_its_step(collapsed_bed):
+    """The packed bed's first capped step is said at once ("From step N"),
+    before the run's end, and recorded in the report (collapseStep); the
+    contact-time verdict holds too, within the same ten steps."""
+    g, measured, log = collapsed_bed
+    step = int(measured["collapseStep"])
+    assert 1 <= step < 10 and measured["cappedContacts"] > 0
+    text = " ".join(log.split())
+    assert re.search(r"From step %d of this run \(t = \S+ s\) \d+ contacts were skipped in this "
+                     r"step at the cap of 1000 collisions per particle and step: an inelastic "
+                     r"collapse" % step, text), text[-3000:]
+    assert 1 <= measured["contactVerdictStep"] <= 10
+    assert text.index("From step %d" % step) < text.index("End")
+
+
+def test_inelastic_collapse_stops_with_on_invalid_scene_stop(tmp_path, collapsed_bed):
+    """onInvalidScene stop: the same bed stops at the step of the first
+    verdict, the collapse's or the contact time's, whichever comes first."""
+    _, warned, _ = collapsed_bed
+    first = int(min(s for s in (warned["collapseStep"], warned["contactVerdictStep"]) if s > 0))
+    g = packed_bed(tmp_path / "case", action="stop")
+    with pytest.raises(RuntimeError):
+        hdg.run_case(g["directory"])
+    text = " ".join(log_of(g["directory"]).split())
+    assert re.search(r"FOAM FATAL ERROR.*At step %d of this run .*The scene needs a soft sphere"
+                     r".*onInvalidScene stop: the run stops here" % first, text), text[-3000:]
+    _, measured = read_scene(g["directory"])
+    assert measured["steps"] == first

@@ -57,13 +57,13 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
 {
     // Every law's Coeffs may stand by, only the selected one's is read;
     // walls is the wall law's (cohesiveHardSphereWallLaw), initialOverlaps
-    // the cloud's (CohesiveHardSphere), the last three the collisions.dat
-    // writer's (functionObjects::writeFile)
+    // and onInvalidScene the cloud's (CohesiveHardSphere), the last three
+    // the collisions.dat writer's (functionObjects::writeFile)
     wordList allowed
     ({
         "e", "f", "tangentialCriterion", "agglomerateInertia",
         "agglomeration", "cohesion", "walls", "initialOverlaps",
-        "writePrecision", "writeToFile", "useUserTime"
+        "onInvalidScene", "writePrecision", "writeToFile", "useUserTime"
     });
     for (const word& law : cohesionModel::lawNames())
     {

@@ -318,17 +318,17 @@ void Foam::CohesiveHardSphere<CloudType>::countersPhase
     }
     gather_.markParticleIds();
 
-    scene_.step(counts, books_.parcels(), dt);
+    const fileName sceneFile
+    (
+        Pstream::master() ? counters_.dir()/"scene" : fileName()
+    );
+    scene_.step(counts, books_.parcels(), dt, sceneFile);
     const Time& time = this->owner().db().time();
     const bool atEnd =
         time.value() > time.endTime().value() - 0.5*time.deltaTValue();
     if (this->writeTime() || atEnd)
     {
-        scene_.write
-        (
-            Pstream::master() ? counters_.dir()/"scene" : fileName(),
-            atEnd
-        );
+        scene_.write(sceneFile, atEnd);
     }
 }
 
@@ -360,7 +360,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     deposits_(*this, owner),
     books_(owner),
     counters_(*this, owner, wallLaws_),
-    scene_(owner, law_)
+    scene_(owner, law_, this->coeffDict())
 {
     checkCase();
 

@@ -13,6 +13,21 @@ License
 #include "Switch.H"
 #include "OStringStream.H"
 #include "mathematicalConstants.H"
+#include "coeffReaders.H"
+
+// * * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * //
+
+template<class CloudType>
+const Foam::Enum
+<
+    typename Foam::SceneReport<CloudType>::invalidSceneAction
+>
+Foam::SceneReport<CloudType>::invalidSceneActionNames
+({
+    { invalidSceneAction::warn, "warn" },
+    { invalidSceneAction::stop, "stop" },
+});
+
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
@@ -130,7 +145,9 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
     scene_.add("stokesNumber", tauP*shear);
     scene_.add("deltaTOverRelaxationTime", deltaT/tauP);
     scene_.add("criticalSpeed", vCrit);
-    scene_.add("shearApproachSpeed", shear*d);
+    // Touching spheres in simple shear approach at most at 45 degrees
+    const scalar shearApproach = 0.5*shear*d;
+    scene_.add("shearApproachSpeed", shearApproach);
     scene_.add("taborParameter", tabor);
 
     Info<< "    cohesiveHardSphere scene: " << n << " particles of mean"
@@ -189,7 +206,7 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
     (
         "critical sticking speed", vCrit, "m/s",
         shear == 0 ? "no shear in the flow to compare with"
-      : vCrit > shear*d
+      : vCrit > shearApproach
       ? "above the shear's approach speed: shear-driven pairs stick"
       : "below the shear's approach speed: shear-driven pairs bounce"
     );
@@ -254,11 +271,7 @@ Foam::dictionary Foam::SceneReport<CloudType>::measured() const
     {
         freeTime = particleTime_/(2*collisions_);
         approach = approachSpeed_/collisions_;
-        if (EEff_ > 0 && approach > 0)
-        {
-            contactTime =
-                2.87*pow(sqr(mEff_)/(sqr(EEff_)*rEff_*approach), 0.2);
-        }
+        contactTime = hertzTime(approach);
     }
     dict.add("meanFreeTime", freeTime);
     dict.add("meanApproachSpeed", approach);
@@ -268,7 +281,101 @@ Foam::dictionary Foam::SceneReport<CloudType>::measured() const
         "contactOverFreeTime",
         contactTime > 0 ? contactTime/freeTime : scalar(-1)
     );
+    dict.add("contactVerdictStep", contactVerdictStep_);
+    dict.add("collapseStep", collapseStep_);
     return dict;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::SceneReport<CloudType>::hertzTime
+(
+    const scalar approach
+) const
+{
+    if (EEff_ > 0 && approach > 0)
+    {
+        return 2.87*pow(sqr(mEff_)/(sqr(EEff_)*rEff_*approach), 0.2);
+    }
+    return -1;
+}
+
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::judge
+(
+    const label capped,
+    const fileName& file
+)
+{
+    if (contactVerdictStep_ < 0 && blockCollisions_ >= minVerdictCollisions)
+    {
+        const scalar ratio =
+            hertzTime(blockApproach_/blockCollisions_)
+           *2*blockCollisions_/blockTime_;
+        if (ratio > maxContactOverFreeTime)
+        {
+            contactVerdictStep_ = steps_;
+            OStringStream why;
+            why.precision(4);
+            why << "the Hertz contact time is " << ratio << " of the mean"
+                << " free time over the last " << blockSteps_ << " steps ("
+                << blockCollisions_ << " collisions; above "
+                << maxContactOverFreeTime << "): contacts overlap in time,"
+                << " and the hard sphere's binary, instantaneous collisions"
+                << " do not describe them";
+            invalid(why.str(), file);
+        }
+    }
+    if
+    (
+        blockCollisions_ >= minVerdictCollisions
+     || blockSteps_ >= maxVerdictSteps
+    )
+    {
+        blockSteps_ = 0;
+        blockCollisions_ = 0;
+        blockTime_ = 0;
+        blockApproach_ = 0;
+    }
+    if (collapseStep_ < 0 && capped)
+    {
+        collapseStep_ = steps_;
+        OStringStream why;
+        why.precision(4);
+        why << capped << " contacts were skipped in this step at the cap of "
+            << stepCollisions::maxCollisionsPerSphere << " collisions per"
+            << " particle and step: an inelastic collapse, persistent"
+            << " contacts that the hard sphere collides without end";
+        invalid(why.str(), file);
+    }
+}
+
+
+template<class CloudType>
+void Foam::SceneReport<CloudType>::invalid
+(
+    const std::string& why,
+    const fileName& file
+) const
+{
+    const Time& time = cloud_.db().time();
+    if (onInvalid_ == invalidSceneAction::stop)
+    {
+        write(file, false);
+        FatalErrorInFunction
+            << "At step " << steps_ << " of this run (t = " << time.timeName()
+            << " s) " << why.c_str() << ". The scene needs a soft sphere"
+            << " (collisionModel pairCollision). onInvalidScene stop: the"
+            << " run stops here, its scene report written to " << file
+            << " (onInvalidScene warn carries on)." << nl
+            << exit(FatalError);
+    }
+    WarningInFunction
+        << "From step " << steps_ << " of this run (t = " << time.timeName()
+        << " s) " << why.c_str() << ". The scene needs a soft sphere"
+        << " (collisionModel pairCollision); onInvalidScene stop would stop"
+        << " the run here." << endl;
 }
 
 
@@ -278,11 +385,22 @@ template<class CloudType>
 Foam::SceneReport<CloudType>::SceneReport
 (
     const CloudType& cloud,
-    const cohesiveHardSphereLaw& law
+    const cohesiveHardSphereLaw& law,
+    const dictionary& coeffs
 )
 :
     cloud_(cloud),
     law_(law),
+    onInvalid_
+    (
+        coeffReaders::getChoiceOrDefault
+        (
+            coeffs,
+            "onInvalidScene",
+            invalidSceneActionNames,
+            invalidSceneAction::warn
+        )
+    ),
     scene_(),
     mEff_(0),
     rEff_(0),
@@ -294,7 +412,13 @@ Foam::SceneReport<CloudType>::SceneReport
     agglomerations_(0),
     capped_(0),
     initialOverlaps_(0),
-    approachSpeed_(0)
+    approachSpeed_(0),
+    blockSteps_(0),
+    blockCollisions_(0),
+    blockTime_(0),
+    blockApproach_(0),
+    contactVerdictStep_(-1),
+    collapseStep_(-1)
 {}
 
 
@@ -319,9 +443,15 @@ void Foam::SceneReport<CloudType>::step
 (
     const stepCollisions::counts& counts,
     const label nParcels,
-    const scalar deltaT
+    const scalar deltaT,
+    const fileName& file
 )
 {
+    ++blockSteps_;
+    blockCollisions_ += counts.collisions;
+    blockTime_ += nParcels*deltaT;
+    blockApproach_ += counts.approachSpeed;
+
     ++steps_;
     particleSteps_ += nParcels;
     particleTime_ += nParcels*deltaT;
@@ -330,6 +460,11 @@ void Foam::SceneReport<CloudType>::step
     capped_ += counts.capped;
     initialOverlaps_ += counts.initialOverlaps;
     approachSpeed_ += counts.approachSpeed;
+
+    if (!scene_.empty())
+    {
+        judge(counts.capped, file);
+    }
 }
 
 

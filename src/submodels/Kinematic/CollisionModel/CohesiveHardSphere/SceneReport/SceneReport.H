@@ -38,15 +38,26 @@ Description
     - contacts skipped by the inelastic-collapse cap, which warns;
     - pairs of particles that overlapped where they started (counted with
       initialOverlaps warn or resolve), which warns.
+    The two verdicts that a scene needs a soft sphere are also judged as
+    the run goes, the first step in which they hold warning at once: the
+    contact time over the free time, measured over blocks of consecutive
+    steps that each close with minVerdictCollisions collisions (a block
+    that has not reached them in maxVerdictSteps steps is too dilute to
+    judge, and starts again), and a step with contacts skipped at the cap.
+    With onInvalidScene stop the run stops there, its report written.
 
 Usage
-    Made by collisionModel cohesiveHardSphere, which has no keywords for
-    it; its caller:
+    Made by collisionModel cohesiveHardSphere; one keyword of its
+    cohesiveHardSphereCoeffs:
     \verbatim
-    SceneReport<CloudType> scene(cloud, law);
-    scene.begin(nParcels, deltaT);          // each step, before its collisions
-    scene.step(counts, nParcels, deltaT);   // after them
-    scene.write(file, atEnd);               // at a write, and at the end
+    onInvalidScene  warn;   // warn (default) | stop: at a soft-sphere verdict
+    \endverbatim
+    Its caller:
+    \verbatim
+    SceneReport<CloudType> scene(cloud, law, coeffs);
+    scene.begin(nParcels, deltaT);               // each step, before its collisions
+    scene.step(counts, nParcels, deltaT, file);  // after them
+    scene.write(file, atEnd);                    // at a write, and at the end
     \endverbatim
 
 SourceFiles
@@ -65,6 +76,7 @@ See also
 #include "cohesiveHardSphereLaw.H"
 #include "stepCollisions.H"
 #include "dictionary.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -82,6 +94,11 @@ public:
 
     typedef typename CloudType::parcelType parcelType;
 
+    //- What a verdict that the scene needs a soft sphere does
+    enum class invalidSceneAction { warn, stop };
+
+    static const Enum<invalidSceneAction> invalidSceneActionNames;
+
     // Static data
 
         //- Mass loading above which one-way coupling warns
@@ -93,6 +110,14 @@ public:
         //- Contact time over mean free time above which the hard sphere warns
         static constexpr scalar maxContactOverFreeTime = 0.1;
 
+        //- Collisions that close a block of steps on which the
+        //  contact-time verdict is judged as the run goes (the free time
+        //  to about a tenth)
+        static constexpr label minVerdictCollisions = 100;
+
+        //- Steps after which a block without them starts again
+        static constexpr label maxVerdictSteps = 100;
+
 
 private:
 
@@ -101,6 +126,9 @@ private:
         const CloudType& cloud_;
 
         const cohesiveHardSphereLaw& law_;
+
+        //- onInvalidScene
+        const invalidSceneAction onInvalid_;
 
         //- The scene at the first step with particles
         dictionary scene_;
@@ -122,6 +150,18 @@ private:
         label initialOverlaps_;
         scalar approachSpeed_;
 
+        //- The open block's steps, collisions, particle-seconds and
+        //  approach speeds
+        label blockSteps_;
+        label blockCollisions_;
+        scalar blockTime_;
+        scalar blockApproach_;
+
+        //- Steps at which the contact-time verdict, and the collapse, first
+        //  held; -1 while they have not
+        label contactVerdictStep_;
+        label collapseStep_;
+
 
     // Private Member Functions
 
@@ -130,6 +170,17 @@ private:
 
         //- The numbers measured over the run so far
         dictionary measured() const;
+
+        //- Hertz contact time of an equal pair of mean size at the normal
+        //  approach speed; -1 without a youngsModulus or an approach
+        scalar hertzTime(const scalar approach) const;
+
+        //- Judge the step's soft-sphere verdicts: warn at the first step in
+        //  which each holds, or write the report to file and stop
+        void judge(const label capped, const fileName& file);
+
+        //- Say a soft-sphere verdict that holds from this step
+        void invalid(const std::string& why, const fileName& file) const;
 
         //- One line of the log: a number, what it decides
         static void say
@@ -145,8 +196,14 @@ public:
 
     // Constructors
 
-        //- Construct for a cloud and its collision law
-        SceneReport(const CloudType& cloud, const cohesiveHardSphereLaw& law);
+        //- Construct for a cloud, its collision law and the law's
+        //  coefficients (cohesiveHardSphereCoeffs: onInvalidScene)
+        SceneReport
+        (
+            const CloudType& cloud,
+            const cohesiveHardSphereLaw& law,
+            const dictionary& coeffs
+        );
 
 
     // Member Functions
@@ -155,12 +212,15 @@ public:
         //  all processors) describes the scene
         void begin(const label nParcels, const scalar deltaT);
 
-        //- Account for one step (counts over all processors)
+        //- Account for one step (counts over all processors) and judge
+        //  its soft-sphere verdicts; file: the report's, where a stop
+        //  writes it (master)
         void step
         (
             const stepCollisions::counts& counts,
             const label nParcels,
-            const scalar deltaT
+            const scalar deltaT,
+            const fileName& file
         );
 
         //- Print the measured numbers and write the report to file (master)

@@ -1,0 +1,36 @@
+"""The scene report's verdicts as the run goes, decomposed: the counts they
+are judged on are the step's over all processors, so every rank says the
+same verdict at the same step as serial, and onInvalidScene stop stops
+every rank there (validation/cloud/test_scene.py)."""
+import re
+
+import pytest
+
+from cohesivehs.cases import gas as hdg
+
+from support.scenes import log_of, packed_bed, read_scene
+
+
+def test_collapse_verdict_on_two_ranks(tmp_path):
+    """The packed bed split between the floor's processor and the lid's.
+    Its collapse starts at the step it starts serially; the decomposed
+    events order ties otherwise than serial, so the capped counts, and with
+    them the block of the contact-time verdict, may differ by a step (issue
+    25). onInvalidScene stop stops both ranks at the first verdict of the
+    same decomposition's warn run."""
+    steps = {}
+    for ranks in (1, 2):
+        g = packed_bed(tmp_path / ("warn%d" % ranks))
+        hdg.run_case(g["directory"], ranks=ranks, n=(1, ranks, 1))
+        m = read_scene(g["directory"])[1]
+        steps[ranks] = (int(m["collapseStep"]), int(m["contactVerdictStep"]))
+    assert steps[1][0] > 0 and steps[2][0] == steps[1][0]
+    assert steps[2][1] > 0 and abs(steps[2][1] - steps[1][1]) <= 1
+    first = min(steps[2])
+    g = packed_bed(tmp_path / "stop2", action="stop")
+    with pytest.raises(RuntimeError):
+        hdg.run_case(g["directory"], ranks=2, n=(1, 2, 1))
+    text = " ".join(log_of(g["directory"]).split())
+    assert re.search(r"At step %d of this run .*onInvalidScene stop: the run stops here" % first,
+                     text), text[-3000:]
+    assert read_scene(g["directory"])[1]["steps"] == first
