@@ -62,6 +62,30 @@ def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardS
     return directory
 
 
+def wall_hit_at_step(tmp_path, k, U, un, end, boundary=None):
+    """Particle 1 moving at U, touching the wall after 25 radii of normal
+    travel, at k radii of normal travel per step (the walls patch given
+    the carrier velocity ``boundary``): its U, omega, position, wall
+    collisions and captures at the end."""
+    y0 = 26 * R1                    # 25 radii above its contact
+    case = wall_case(str(tmp_path / ("k%g" % k)), U, y0, k * R1 / un, end)
+    if boundary:
+        sliding_walls(case, boundary)
+    run_case(case)
+    Us, omegas, xs = spheres_of(readers.read_cloud(case, "%g" % end))
+    dat = collisions_dat(case)
+    return Us[0], omegas[0], xs[0], dat["wallCollisions"], dat["wallCaptures"]
+
+
+def assert_same_ends(ends, speed):
+    """The ends at every step alike, to 1e-9 of the speed and of 1 mm."""
+    for Uk, wk, xk, nk, ck in ends[1:]:
+        np.testing.assert_allclose(Uk, ends[0][0], rtol=0, atol=1e-9 * speed)
+        np.testing.assert_allclose(wk, ends[0][1], rtol=0, atol=1e-9 * speed / R1)
+        np.testing.assert_allclose(xk, ends[0][2], rtol=0, atol=1e-9 * 1e-3)
+        assert (nk, ck) == ends[0][3:]
+
+
 def run_case(directory):
     subprocess.run(["./Allclean"], cwd=directory, check=True, capture_output=True)
     proc = subprocess.run(["./Allrun"], cwd=directory, capture_output=True, text=True)
@@ -86,22 +110,9 @@ def test_cloud_wall_hit_is_independent_of_the_step(tmp_path, scene):
     travelled the run's time)."""
     U, un, end = SCENES[scene]
     t_contact = 25 * R1 / un
-    y0 = R1 + un * t_contact
-    ends = []
-    for k in (0.1, 1, 4, 10):
-        dt = k * R1 / un
-        case = wall_case(str(tmp_path / ("k%g" % k)), U, y0, dt, end)
-        run_case(case)
-        Us, omegas, xs = spheres_of(readers.read_cloud(case, "%g" % end))
-        dat = collisions_dat(case)
-        ends.append((Us[0], omegas[0], xs[0], dat["wallCollisions"],
-                     dat["wallCaptures"]))
     speed = math.hypot(*U)
-    for Uk, wk, xk, nk, ck in ends[1:]:
-        np.testing.assert_allclose(Uk, ends[0][0], rtol=0, atol=1e-9 * speed)
-        np.testing.assert_allclose(wk, ends[0][1], rtol=0, atol=1e-9 * speed / R1)
-        np.testing.assert_allclose(xk, ends[0][2], rtol=0, atol=1e-9 * 1e-3)
-        assert (nk, ck) == ends[0][3:]
+    ends = [wall_hit_at_step(tmp_path, k, U, un, end) for k in (0.1, 1, 4, 10)]
+    assert_same_ends(ends, speed)
     assert ends[0][3] == 1 and ends[0][4] == (scene == "capture")
     law = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, (U[0], U[1], 0))])[0]
     np.testing.assert_allclose(ends[0][0], law["U"], rtol=0, atol=1e-12 * speed)
@@ -284,3 +295,75 @@ def test_cloud_wall_met_after_a_deflection_several_cells_away(tmp_path):
     cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
     low = np.argmin(cloud["positions"][:, 1])
     assert cloud["U"][low, 1] > 0 and cloud["positions"][low, 1] > D / 2
+
+
+# --------------------------------------------------------- walls that move
+
+def sliding_walls(case, boundary):
+    """The box's walls patch given the carrier velocity ``boundary`` (the
+    body of its entry in 0.orig/U)."""
+    path = os.path.join(case, "0.orig", "U")
+    with open(path) as fh:
+        text = fh.read()
+    with open(path, "w") as fh:
+        fh.write(text.replace("type            noSlip;", boundary))
+
+
+SLIDING = {"bounce": ((0.1, -0.3), 0.3, 2e-3, 0.25), "capture": ((0.01, -0.01), 0.01, 3e-2, 0.02)}
+
+
+@pytest.mark.parametrize("scene", sorted(SLIDING))
+def test_cloud_wall_that_slides_collides_in_its_frame(tmp_path, scene):
+    """The walls slide along x at V (the carrier's U on them, as a belt or
+    a lid): the law acts on the particle's velocity relative to the
+    wall's surface, U - V, the wall's velocity added back, and that from
+    0.1 to 10 radii per step, to 1e-9; where it is captured (deposition
+    off) it is carried along at the wall's speed plus what the law leaves
+    it relative to the wall. The walls' normal part of V (the side walls')
+    is the fluid's, through walls that stay in place."""
+    U, un, end, V = SLIDING[scene]
+    boundary = "type            fixedValue;\n        value           uniform (%r 0 0);" % V
+    speed = math.hypot(*U) + V
+    ends = [wall_hit_at_step(tmp_path, k, U, un, end, boundary) for k in (0.1, 1, 10)]
+    assert_same_ends(ends, speed)
+    assert ends[0][3] == 1 and ends[0][4] == (scene == "capture")
+    law = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, (U[0] - V, U[1], 0))])[0]
+    np.testing.assert_allclose(ends[0][0], law["U"] + [V, 0, 0], rtol=0, atol=1e-12 * speed)
+    np.testing.assert_allclose(ends[0][1], law["omega"], rtol=0, atol=1e-12 * speed / R1)
+    # It is not the wall at rest's outcome
+    at_rest = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, (U[0], U[1], 0))])[0]
+    assert np.linalg.norm(law["U"] + [V, 0, 0] - at_rest["U"]) > 0.01 * speed
+
+
+@pytest.mark.parametrize("what", ["turning", "depositing", "moving mesh"])
+def test_cloud_walls_it_cannot_follow_stop_at_the_start(tmp_path, what):
+    """A wall whose faces move at different velocities (a rotating wall),
+    a depositing wall that moves, and a mesh that moves stop the run
+    before any event, naming what and the way out (a moving mesh's
+    tracking hung in OpenFOAM's mixerVesselAMI2D)."""
+    walls = walls_with(deposition="on") if what == "depositing" else WALLS
+    case = wall_case(str(tmp_path / "case"), (0.1, -0.3), 40 * R1, 1e-5, 2e-5, walls=walls)
+    if what == "turning":
+        sliding_walls(case, "type            rotatingWallVelocity;\n        origin          "
+                      "(0 0 0);\n        axis            (0 0 1);\n        omega           10;")
+    elif what == "depositing":
+        sliding_walls(case, "type            fixedValue;\n        value           uniform (0.2 0 0);")
+    else:
+        with open(os.path.join(case, "constant", "dynamicMeshDict"), "w") as fh:
+            fh.write(foamfile.header("dictionary", "constant", "dynamicMeshDict")
+                     + "dynamicFvMesh   dynamicMotionSolverFvMesh;\n"
+                     "motionSolverLibs (fvMotionSolvers);\nsolver          solidBody;\n"
+                     "solidBodyMotionFunction linearMotion;\nvelocity        (0.01 0 0);\n")
+        set_entry(os.path.join(case, "system", "controlDict"), "application",
+                  "icoUncoupledKinematicParcelDyMFoam")
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    solver = "icoUncoupledKinematicParcel%sFoam" % ("DyM" if what == "moving mesh" else "")
+    log = " ".join(open(os.path.join(case, "log." + solver)).read().split())
+    assert "FOAM FATAL ERROR" in log, log[-3000:]
+    expected = {"turning": "The wall of patch walls moves at velocities from",
+                "depositing": "(U on it) and deposits: a deposit is held where it touched",
+                "moving mesh": "moves: collisionModel cohesiveHardSphere takes its wall faces "
+                               "where they start"}[what]
+    assert expected in log, log[-3000:]
+    assert "cumulative" not in log

@@ -90,3 +90,44 @@ def test_cloud_deposits_grow_and_never_move(tmp_path):
         assert list(a["patch"]) == list(b["patch"])
         for key in ("time", "x", "d"):
             np.testing.assert_allclose(b[key], a[key], rtol=1e-12)
+
+
+# ------------------------------------------------------ walls that slide
+
+def couette_gas(directory, steps, dt, V):
+    """The rough-wall gas's spheres between smooth-law walls that slide, the
+    bottom at +V along x and the top at -V (a Couette cell): every sphere
+    meets a wall in the frame of its surface."""
+    gas = rough_wall_gas(directory, steps, dt)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "roughness", "0")
+    path = os.path.join(gas["directory"], "0", "U")
+    with open(path) as fh:
+        text = fh.read()
+    for name, v in (("bottom", V), ("top", -V)):
+        text = text.replace("%s\n    {\n        type            noSlip;" % name,
+                            "%s\n    {\n        type            fixedValue;\n"
+                            "        value           uniform (%r 0 0);" % (name, v))
+    with open(path, "w") as fh:
+        fh.write(text)
+    return gas
+
+
+def test_cloud_sliding_walls_decomposed_as_serial(tmp_path):
+    """The walls' velocities are the patches' over all processors: split
+    across y (1 2 1), the master holds no face of the top wall, and the
+    spheres end as in serial to 1e-9, with the same wall collisions and
+    captures; walls at rest end elsewhere."""
+    steps, dt = 6, 0.5e-3
+    ends, states = [], []
+    for ranks in (1, 2):
+        gas = couette_gas(tmp_path / ("r%d" % ranks), steps, dt, 0.04)
+        hdg.run_case(gas["directory"], ranks=ranks, n=(1, ranks, 1))
+        assert_books(gas, steps=steps)
+        ends.append(collisions_dat(gas["directory"]))
+        states.append(final_state(gas))
+    assert ends[0]["wallCollisions"] >= 6 and ends[0] == ends[1]
+    assert_same_state(states[0], states[1], gas["L"])
+    still = couette_gas(tmp_path / "still", steps, dt, 0.0)
+    hdg.run_case(still["directory"])
+    assert np.abs(final_state(still)[:, 3:5] - states[0][:, 3:5]).max() > 1e-3

@@ -504,13 +504,18 @@ void Foam::stepCollisions::collideWall(const event& ev)
     }
     else
     {
+        // The law in the frame of the wall's surface, which slides along
+        // its plane (a smooth wall reflects alike in every such frame)
         const cohesiveHardSphereWallLaw& law = wallLaws_[wf.law];
+        const vector Uw(source_.wallVelocity(ev.wall));
         sphere p(spheres_[a]);
         p.x = positionAt(a, t);
-        const cohesiveHardSphereWallLaw::outcome result
+        p.U -= Uw;
+        cohesiveHardSphereWallLaw::outcome result
         (
             law.collide(p, n, deviates_)
         );
+        result.p.U += Uw;
         counts_.wallRepeats += result.repeats;
         if (result.captured)
         {

@@ -113,6 +113,14 @@ public:
 
             //- All wall faces
             virtual const List<wallFace>& walls() const = 0;
+
+            //- Velocity of wall face w's surface, along its plane (a wall
+            //  that slides in place: a belt, a lid); at rest unless the
+            //  source says otherwise
+            virtual vector wallVelocity(const label w) const
+            {
+                return Zero;
+            }
         };
 
 

@@ -182,6 +182,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
 
     gather_.undoInjectionMove(dt);
     CloudType& cloud = this->owner();
+    walls_.updateVelocities(cloud.U(), wallLaws_.depositingPatches());
 
     // The first lists before the spheres are gathered: InteractionLists'
     // build holds octrees of every cell for a while (a bad diameter or a

@@ -105,7 +105,8 @@ Foam::WallFaces<CloudType>::WallFaces
     walls_(),
     cellWalls_(Pstream::nProcs()),
     cellPlanes_(Pstream::nProcs()),
-    near_()
+    near_(),
+    patchVelocity_(mesh.boundaryMesh().size(), Zero)
 {
     collectMeshWalls();
 }
@@ -239,6 +240,84 @@ const Foam::labelUList& Foam::WallFaces<CloudType>::nearWalls
         }
     }
     return near_;
+}
+
+
+template<class CloudType>
+void Foam::WallFaces<CloudType>::updateVelocities
+(
+    const volVectorField& U,
+    const labelUList& depositingPatches
+)
+{
+    if (mesh_.moving())
+    {
+        FatalErrorInFunction
+            << "The mesh " << mesh_.name() << " moves: collisionModel"
+            << " cohesiveHardSphere takes its wall faces where they start,"
+            << " and does not follow a moving mesh. Run it on a static mesh"
+            << " (a wall may slide in place: give its patch the wall's"
+            << " velocity, as movingWallVelocity or fixedValue)" << nl
+            << exit(FatalError);
+    }
+
+    // The bounds of each patch's face velocities, over all processors
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    List<vector> lower(patches.size(), vector::uniform(VGREAT));
+    List<vector> upper(patches.size(), vector::uniform(-VGREAT));
+    forAll(patches, patchi)
+    {
+        if (patchLaw_[patchi] < 0)
+        {
+            continue;
+        }
+        for (const vector& Uf : U.boundaryField()[patchi])
+        {
+            lower[patchi] = min(lower[patchi], Uf);
+            upper[patchi] = max(upper[patchi], Uf);
+        }
+    }
+    Pstream::listCombineGather(lower, minEqOp<vector>());
+    Pstream::listCombineScatter(lower);
+    Pstream::listCombineGather(upper, maxEqOp<vector>());
+    Pstream::listCombineScatter(upper);
+
+    forAll(patches, patchi)
+    {
+        // A patch without a law, or without a face on any processor
+        if (patchLaw_[patchi] < 0 || lower[patchi].x() > upper[patchi].x())
+        {
+            continue;
+        }
+        const vector& lo = lower[patchi];
+        const vector& hi = upper[patchi];
+        if (mag(hi - lo) > 1e-9*max(mag(lo), mag(hi)))
+        {
+            FatalErrorInFunction
+                << "The wall of patch " << patches[patchi].name()
+                << " moves at velocities from " << lo << " to " << hi
+                << " m/s over its faces (" << U.name() << " on it): the"
+                << " wall law of collisionModel cohesiveHardSphere takes a"
+                << " wall that slides in place at one velocity (a belt, a"
+                << " lid), not one that turns" << nl << exit(FatalError);
+        }
+        patchVelocity_[patchi] = 0.5*(lo + hi);
+        if
+        (
+            patchVelocity_[patchi] != vector::zero
+         && depositingPatches.found(patchi)
+        )
+        {
+            FatalErrorInFunction
+                << "The wall of patch " << patches[patchi].name()
+                << " moves at " << patchVelocity_[patchi] << " m/s ("
+                << U.name() << " on it) and deposits: a deposit is held"
+                << " where it touched, and would not move with the wall."
+                << " Set deposition off for it (walls { patches { "
+                << patches[patchi].name() << " { deposition off; } } })"
+                << nl << exit(FatalError);
+        }
+    }
 }
 
 

@@ -18,6 +18,16 @@ Description
     A decomposed run gathers every processor's faces on the master, where
     the step's events are run.
 
+    A wall with a law may slide along its plane, as a belt or a lid does on
+    a static mesh: its surface's velocity is the carrier's velocity on the
+    patch (the fluid's no-slip value, as OpenFOAM's PairCollision takes
+    it), along each face's plane (a normal part is the fluid's, through a
+    wall that stays in place), taken at every step. It must be one
+    velocity over the patch (a wall that translates); a patch whose faces
+    move at different velocities (a rotating wall), and a depositing patch
+    that moves, stop the run, as does a mesh that moves: the faces are
+    taken where they start.
+
 SourceFiles
     WallFaces.C
 
@@ -33,6 +43,7 @@ See also
 #include "stepCollisions.H"
 #include "stepSpheres.H"
 #include "InteractionLists.H"
+#include "volFields.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -76,6 +87,10 @@ class WallFaces
 
         //- The spheres near a wall, asked for once a step
         mutable DynamicList<label> near_;
+
+        //- Velocity of each patch's wall surface (zero for a patch without
+        //  a law), the same on every processor
+        List<vector> patchVelocity_;
 
 
     // Private Member Functions
@@ -134,6 +149,15 @@ public:
             labelListList& cellWalls
         );
 
+        //- At a step's start, every processor: the velocity of each wall
+        //  patch with a law from the carrier's U on it (one over the patch,
+        //  or stop); a moving mesh, or a depositing patch that moves, stops
+        void updateVelocities
+        (
+            const volVectorField& U,
+            const labelUList& depositingPatches
+        );
+
 
     // The scheduler's wall source
 
@@ -155,6 +179,13 @@ public:
         virtual const List<stepCollisions::wallFace>& walls() const
         {
             return walls_;
+        }
+
+        virtual vector wallVelocity(const label w) const
+        {
+            const stepCollisions::wallFace& f = walls_[w];
+            const vector& Up = patchVelocity_[f.patch];
+            return Up - (Up & f.normal)*f.normal;
         }
 };
 
