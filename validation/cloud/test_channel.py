@@ -11,6 +11,7 @@ relative); the counters are integers and compare exactly.
 """
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -354,6 +355,36 @@ def test_the_reduced_adhesive_channel_keeps_its_books(reduced_channel):
     assert "top: %d depositions" % c["topDepositions"][-1] in proc.stdout
 
 
+def assert_resumes_with_its_drive(case, times):
+    """The coupled run continued from its write at 0.6 ms by
+    scripts/resume.sh continues its drive: g from the unbroken run's after
+    the written step, exactly, and the U it reads (written before that
+    step's correction) corrected to Ubar, so that the first step's mean
+    velocity is the unbroken run's to 2e-6 of it (DPMFoam's own restart is
+    not exact: the first step after it differs at 1e-6; without the
+    correction of U the mean starts 2e-5 above Ubar)."""
+    copy = case + "Resumed"                # beside it: it includes ../particles
+    shutil.copytree(case, copy)
+    for t in times:
+        if float(t) > 0.0006 + 1e-12:
+            shutil.rmtree(os.path.join(copy, t))
+    proc = subprocess.run([os.path.join(TOP, "scripts", "resume.sh"), copy],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    steps = re.findall(r"meanVelocity: uncorrected Umean = (\S+), g = (\S+)\n",
+                       open(os.path.join(case, "log.DPMFoam")).read())
+    resumed = open(os.path.join(copy, "log.DPMFoam.resume-1")).read()
+    written = round(0.0006 / 0.001 * len(steps)) - 1         # the step written at 0.6 ms
+    g0 = re.search(r"meanVelocity: g = \((\S+) 0 0\) at the start", resumed).group(1)
+    assert float(g0) == float(steps[written][1])
+    Uread = re.search(r"restarted: the written step's correction of U, uncorrected Umean = "
+                      r"(\S+)\n", resumed).group(1)
+    assert float(Uread) == float(steps[written][0]) and abs(float(Uread) / 5 - 1) > 1e-5
+    first = re.search(r"meanVelocity: uncorrected Umean = (\S+), g", resumed).group(1)
+    assert abs(float(first) / float(steps[written + 1][0]) - 1) < 2e-6
+    shutil.rmtree(copy)
+
+
 def test_the_reduced_coupled_channel_keeps_its_books(reduced_channel):
     """./Allrun -coupled, reduced (REDUCED, from the same developed flow):
     DPMFoam with the same particles keeps the same books (check_books) and
@@ -395,6 +426,7 @@ def test_the_reduced_coupled_channel_keeps_its_books(reduced_channel):
     # adds to U what it adds to g dt: their impulse beyond g0 is sum(g - g0) dt
     impulse = np.sum(g - g0) * (t[1] - t[0])
     assert momentum / fluidMass <= impulse <= 1.2 * momentum / fluidMass
+    assert_resumes_with_its_drive(case, times)
 
     subprocess.run(["./Allclean"], cwd=dest, check=True, capture_output=True)
     for path in ("flow/constant/polyMesh", "coupled/constant/polyMesh", "coupled/0",

@@ -55,7 +55,11 @@ Foam::functionObjects::meanVelocityGravity::meanVelocityGravity
 {
     read(dict);
 
-    // A restart continues with the g of the run it continues
+    // A restart continues with the g of the run it continues, saved after
+    // that run's correction of the written step, whose U was written before
+    // it: the restart corrects the U it reads, g as it is (a g given without
+    // 'corrected', as the channel tutorial seeds it, comes with a U that
+    // needs none)
     vector g0;
     if (getProperty("g", g0))
     {
@@ -63,6 +67,13 @@ Foam::functionObjects::meanVelocityGravity::meanVelocityGravity
     }
     Info<< type() << " " << name << ": g = " << g().value()
         << " at the start" << endl;
+    bool corrected = false;
+    if (getProperty("corrected", corrected) && corrected)
+    {
+        const scalar Umean = correct(false);
+        Info<< type() << " " << name << ": restarted: the written step's"
+            << " correction of U, uncorrected Umean = " << Umean << endl;
+    }
 
     if (Pstream::master())
     {
@@ -96,7 +107,10 @@ bool Foam::functionObjects::meanVelocityGravity::read(const dictionary& dict)
 }
 
 
-bool Foam::functionObjects::meanVelocityGravity::execute()
+Foam::scalar Foam::functionObjects::meanVelocityGravity::correct
+(
+    const bool drive
+)
 {
     volVectorField& U = lookupObjectRef<volVectorField>(UName_);
     const scalarField& V = mesh_.V();
@@ -112,9 +126,21 @@ bool Foam::functionObjects::meanVelocityGravity::execute()
     // meanVelocityForce has the solver's 1/A, which no function object
     // sees; a larger A makes g reach the force the flow needs over a few
     // steps rather than in one
-    uniformDimensionedVectorField& g = this->g();
-    g.value() += flowDir_*dU/time_.deltaTValue();
-    setProperty("g", g.value());
+    if (drive)
+    {
+        uniformDimensionedVectorField& g = this->g();
+        g.value() += flowDir_*dU/time_.deltaTValue();
+        setProperty("g", g.value());
+        setProperty("corrected", true);
+    }
+    return Umean;
+}
+
+
+bool Foam::functionObjects::meanVelocityGravity::execute()
+{
+    const scalar Umean = correct(true);
+    const uniformDimensionedVectorField& g = this->g();
 
     Log << type() << " " << name() << ": uncorrected Umean = " << Umean
         << ", g = " << (flowDir_ & g.value()) << endl;

@@ -36,7 +36,11 @@ Description
     the particle volume.
 
     g starts from constant/g and, on a restart, from the value saved with
-    the function object's state at the restart time. Written every step to
+    the function object's state at the restart time, saved after the
+    written step's correction. A restart of a run that corrected (its state
+    says 'corrected') corrects the U it reads, which that run wrote before
+    its correction (a run executes no function object at its start time),
+    so that it continues as that run did. Written every step to
     postProcessing/<name>/<startTime>/meanVelocity.dat: time, <U> before the
     correction and g along Ubar [m/s2].
 
@@ -103,6 +107,10 @@ class meanVelocityGravity
 
         //- The solver's g, registered on Time
         uniformDimensionedVectorField& g() const;
+
+        //- Set the mean of U back to Ubar and, with drive, add the
+        //  difference over the step to g; <U> before the correction
+        scalar correct(const bool drive);
 
         //- No copy construct
         meanVelocityGravity(const meanVelocityGravity&) = delete;
