@@ -261,11 +261,13 @@ void Foam::WallFaces<CloudType>::updateVelocities
             << exit(FatalError);
     }
 
-    // The bounds of each patch's face velocities, over all processors
+    // The bounds of each patch's face velocities, over all processors (the
+    // patches every processor has: its processor patches come after them)
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    List<vector> lower(patches.size(), vector::uniform(VGREAT));
-    List<vector> upper(patches.size(), vector::uniform(-VGREAT));
-    forAll(patches, patchi)
+    const label nPatches = patches.nNonProcessor();
+    List<vector> lower(nPatches, vector::uniform(VGREAT));
+    List<vector> upper(nPatches, vector::uniform(-VGREAT));
+    forAll(lower, patchi)
     {
         if (patchLaw_[patchi] < 0)
         {
@@ -282,7 +284,7 @@ void Foam::WallFaces<CloudType>::updateVelocities
     Pstream::listCombineGather(upper, maxEqOp<vector>());
     Pstream::listCombineScatter(upper);
 
-    forAll(patches, patchi)
+    forAll(lower, patchi)
     {
         // A patch without a law, or without a face on any processor
         if (patchLaw_[patchi] < 0 || lower[patchi].x() > upper[patchi].x())
