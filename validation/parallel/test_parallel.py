@@ -98,6 +98,11 @@ def test_pair_across_the_boundary_collides_as_in_serial(tmp_path, where, u, parc
     a, b = final_state(serial), final_state(parallel)
     assert a.shape == (parcels, 6)
     assert_same_state(a, b, L)
+    # The agglomerate takes its parents' smaller key, (0 0), whichever
+    # processor makes it (across the cyclic patch: the second one)
+    for gas in (serial, parallel) if parcels == 1 else ():
+        cloud = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
+        assert (int(cloud["origProc"][0]), int(cloud["origId"][0])) == (0, 0)
     if parcels == 1:
         assert a[0, 0] == pytest.approx(2 ** (1 / 3) * D, rel=1e-12)
     for gas in (serial, parallel):

@@ -38,9 +38,9 @@ from cohesivehs.cases import gas as hdg
 from cohesivehs.run import mpirun, run_application
 
 from support.cloud import set_entry
-from support.resume_runs import (CLOUD, SOLVER, assert_books, assert_same_cloud,
+from support.resume_runs import (CLOUD, SOLVER, assert_books, assert_same_cloud, cloud_by_id,
                                  assert_same_counters, counters_table, decompose_dict, gas,
-                                 run_killed, set_end, sorted_state, torn_files, whole_times)
+                                 run_killed, set_end, torn_files, whole_times)
 
 RANKS = 2
 HALF = 30                         # the reconstructed write: step 30 of 60
@@ -148,12 +148,14 @@ def assert_continues_the_unbroken_runs(g, serial, two_ranks):
     for unbroken in (serial, two_ranks):
         assert_same_counters(g["directory"], unbroken["directory"])
     assert_books(g)
-    a, b = sorted_state(serial["directory"]), sorted_state(g["directory"])
-    assert a.shape == b.shape
-    np.testing.assert_array_equal(b[:, 0], a[:, 0])
+    # By key: an agglomerate's is its parents' smaller, whatever the split
+    a, b = cloud_by_id(serial["directory"]), cloud_by_id(g["directory"])
+    assert sorted(a) == sorted(b)
     L = max(g["L"], g["Lz"])
-    assert np.abs(b[:, 1:4] - a[:, 1:4]).max() <= 1e-12 * L
-    assert np.abs(b[:, 4:7] - a[:, 4:7]).max() <= 1e-9 * 0.03
+    for key in a:
+        assert b[key][6] == a[key][6], key
+        assert np.abs(b[key][:3] - a[key][:3]).max() <= 1e-12 * L, key
+        assert np.abs(b[key][3:6] - a[key][3:6]).max() <= 1e-9 * 0.03, key
 
 
 def test_a_reconstructed_run_continues_serially(tmp_path, reconstructed, serial, two_ranks):
@@ -202,14 +204,17 @@ def test_a_reconstructed_run_continues_decomposed_anew_on_four(tmp_path, reconst
 
 def test_four_two_four_keeps_every_parcel_id_unique(tmp_path, serial):
     """4 ranks to step 20, reconstructed, decomposed anew in 2 to step 40,
-    reconstructed, decomposed anew in 4 to the end. A run keeps the
-    particle counters (the next origId) of its own processors only, so
-    after the 2-rank run processors 2 and 3 have none while parcels they
-    numbered live on; OpenFOAM would count them from 0 again. The resume
-    raises each counter beyond its processor's parcels' ids: the ids stay
-    unique, and the counters are the serial run's at every step."""
+    reconstructed, decomposed anew in 4 to the end, the parcels numbered as
+    four processors number those they inject (origProcId i % 4, origId
+    i / 4). A run keeps the particle counters (the next origId) of its own
+    processors only, so after the 2-rank run processors 2 and 3 have none
+    while parcels they numbered live on; OpenFOAM would count them from 0
+    again. The resume raises each counter beyond its processor's parcels'
+    ids: the ids stay unique, and the counters are the serial run's at
+    every step."""
     g = gas(tmp_path / "gas")
     case = g["directory"]
+    hdg.number_parcels(case, np.arange(g["n"]) % 4, np.arange(g["n"]) // 4)
     set_end(g, 20)
     hdg.decompose(case, 4, n=(2, 2, 1))
     run_application(case, mpirun(4) + [SOLVER, "-parallel"], SOLVER)

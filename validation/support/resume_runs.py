@@ -165,15 +165,6 @@ def cloud_by_id(case, name=None):
     return {(int(p), int(i)): row for p, i, row in zip(c["origProc"], c["origId"], rows)}
 
 
-def sorted_state(case):
-    """The last write's parcels as rows (d, x, y, z, Ux, Uy, Uz), sorted: for
-    runs whose ids differ (an agglomerate's origProc is the processor that
-    made it)."""
-    c = readers.read_cloud(case, readers.cloud_times(case)[-1])
-    rows = np.column_stack([c["d"], c["positions"], c["U"]])
-    return rows[np.lexsort(rows.T[::-1])]
-
-
 def counters_table(case):
     """collisions.dat over all start folders (restarts joined): (times,
     the other columns as an array)."""

@@ -160,6 +160,13 @@ def _write_list(case, name, cls, items):
         fh.write(")\n" + FOOTER)
 
 
+def number_parcels(case, orig_proc, orig_id):
+    """Rewrite the keys (origProcId, origId) of the initial cloud's parcels,
+    as the processors that injected them would have numbered them."""
+    _write_list(case, "origProcId", "labelField", [str(int(p)) for p in orig_proc])
+    _write_list(case, "origId", "labelField", [str(int(i)) for i in orig_id])
+
+
 def write_cloud(case, positions, U, d, rho, angular_momentum=None):
     """Write the initial cloud of ``case`` in 0/lagrangian/kinematicCloud/.
 

@@ -40,6 +40,10 @@ Foam::AgglomerateInjector<CloudType>::inject
 
     const scalar d = 2*agglomerate.r;
 
+    // The key of the parent it goes in at, the pair's smaller (the parent
+    // goes): one whatever processor makes it, as serially
+    p.origProc() = parent.origProc();
+    p.origId() = parent.origId();
     p.typeId() = parent.typeId();
     p.nParticle() = 1;
     p.d() = d;

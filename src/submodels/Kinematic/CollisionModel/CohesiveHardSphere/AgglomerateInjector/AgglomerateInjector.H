@@ -15,7 +15,9 @@ Description
     centre of mass by a ParcelMover (across cyclic and processor patches
     when the pair straddles one), with the agglomerate's diameter,
     velocity and spin, its density from its mass and volume, and the parcel
-    type and age of a parent. Its spin is the agglomerate's (Eq. 23); as a
+    type, age and key (origProc, origId) of the parent it is made at, the
+    parent of the smallest key, which the parcel replaces: its key does not
+    depend on the processor that makes it. Its spin is the agglomerate's (Eq. 23); as a
     sphere its angular momentum is then (2/5) M r_agg^2 omega_agg.
 
 Usage
