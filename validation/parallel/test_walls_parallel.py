@@ -131,3 +131,32 @@ def test_cloud_sliding_walls_decomposed_as_serial(tmp_path):
     still = couette_gas(tmp_path / "still", steps, dt, 0.0)
     hdg.run_case(still["directory"])
     assert np.abs(final_state(still)[:, 3:5] - states[0][:, 3:5]).max() > 1e-3
+
+
+def test_cloud_walls_the_flow_crosses_are_at_rest(tmp_path):
+    """Walls whose U is the fluid's, not a wall's motion: the bottom under
+    zeroGradient of a flow at 5 cm/s along it, the top under a fixed flow
+    through it (0.2 m/s along its normal). Both are at rest: the spheres
+    end exactly as between walls under noSlip, on 2 ranks."""
+    steps, dt = 6, 0.5e-3
+    ends = []
+    for name in ("crossed", "still"):
+        gas = couette_gas(tmp_path / name, steps, dt, 0.0)
+        if name == "crossed":
+            path = os.path.join(gas["directory"], "0", "U")
+            with open(path) as fh:
+                text = fh.read()
+            text = text.replace("internalField   uniform (0 0 0);",
+                                "internalField   uniform (0.05 0 0);")
+            text = text.replace("bottom\n    {\n        type            fixedValue;\n"
+                                "        value           uniform (0.0 0 0);",
+                                "bottom\n    {\n        type            zeroGradient;")
+            text = text.replace("value           uniform (-0.0 0 0);",
+                                "value           uniform (0 0.2 0);")
+            assert text.count("zeroGradient") == 1 and "(0 0.2 0)" in text
+            with open(path, "w") as fh:
+                fh.write(text)
+        hdg.run_case(gas["directory"], ranks=2, n=(1, 2, 1))
+        ends.append((collisions_dat(gas["directory"]), final_state(gas)))
+    assert ends[0][0] == ends[1][0] and ends[0][0]["wallCollisions"] >= 6
+    np.testing.assert_array_equal(ends[0][1], ends[1][1])

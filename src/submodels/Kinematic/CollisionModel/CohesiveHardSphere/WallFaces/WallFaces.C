@@ -10,6 +10,7 @@ License
 #include "meshWallFaces.H"
 #include "PstreamBuffers.H"
 #include "clearWithRoom.H"
+#include "fixedValueFvPatchFields.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -261,28 +262,39 @@ void Foam::WallFaces<CloudType>::updateVelocities
             << exit(FatalError);
     }
 
-    // The bounds of each patch's face velocities, over all processors (the
-    // patches every processor has: its processor patches come after them)
+    // The bounds of each patch's face velocities along the face, and their
+    // largest magnitude, over all processors (over the patches every
+    // processor has: its processor patches come after them). A wall moves
+    // only where the flow's condition on it is a fixed value (noSlip,
+    // movingWallVelocity, fixedValue): elsewhere (zeroGradient, inletOutlet
+    // on a wall the flow crosses) its U is the fluid's, and it is at rest
     const polyBoundaryMesh& patches = mesh_.boundaryMesh();
     const label nPatches = patches.nNonProcessor();
     List<vector> lower(nPatches, vector::uniform(VGREAT));
     List<vector> upper(nPatches, vector::uniform(-VGREAT));
+    scalarList scale(nPatches, scalar(0));
     forAll(lower, patchi)
     {
-        if (patchLaw_[patchi] < 0)
+        const fvPatchVectorField& Up = U.boundaryField()[patchi];
+        if (patchLaw_[patchi] < 0 || !isA<fixedValueFvPatchVectorField>(Up))
         {
             continue;
         }
-        for (const vector& Uf : U.boundaryField()[patchi])
+        const vectorField nf(patches[patchi].faceNormals());
+        forAll(Up, facei)
         {
-            lower[patchi] = min(lower[patchi], Uf);
-            upper[patchi] = max(upper[patchi], Uf);
+            const vector Ut(Up[facei] - (Up[facei] & nf[facei])*nf[facei]);
+            lower[patchi] = min(lower[patchi], Ut);
+            upper[patchi] = max(upper[patchi], Ut);
+            scale[patchi] = max(scale[patchi], mag(Up[facei]));
         }
     }
     Pstream::listCombineGather(lower, minEqOp<vector>());
     Pstream::listCombineScatter(lower);
     Pstream::listCombineGather(upper, maxEqOp<vector>());
     Pstream::listCombineScatter(upper);
+    Pstream::listCombineGather(scale, maxEqOp<scalar>());
+    Pstream::listCombineScatter(scale);
 
     forAll(lower, patchi)
     {
@@ -293,17 +305,22 @@ void Foam::WallFaces<CloudType>::updateVelocities
         }
         const vector& lo = lower[patchi];
         const vector& hi = upper[patchi];
-        if (mag(hi - lo) > 1e-9*max(mag(lo), mag(hi)))
+        // Round-off of the faces' normals on the flow through a wall aside
+        if (mag(hi - lo) > 1e-9*scale[patchi])
         {
             FatalErrorInFunction
                 << "The wall of patch " << patches[patchi].name()
                 << " moves at velocities from " << lo << " to " << hi
-                << " m/s over its faces (" << U.name() << " on it): the"
+                << " m/s along its faces (" << U.name() << " on it): the"
                 << " wall law of collisionModel cohesiveHardSphere takes a"
                 << " wall that slides in place at one velocity (a belt, a"
                 << " lid), not one that turns" << nl << exit(FatalError);
         }
         patchVelocity_[patchi] = 0.5*(lo + hi);
+        if (mag(patchVelocity_[patchi]) <= 1e-9*scale[patchi])
+        {
+            patchVelocity_[patchi] = Zero;
+        }
         if
         (
             patchVelocity_[patchi] != vector::zero

@@ -20,13 +20,16 @@ Description
 
     A wall with a law may slide along its plane, as a belt or a lid does on
     a static mesh: its surface's velocity is the carrier's velocity on the
-    patch (the fluid's no-slip value, as OpenFOAM's PairCollision takes
-    it), along each face's plane (a normal part is the fluid's, through a
-    wall that stays in place), taken at every step. It must be one
-    velocity over the patch (a wall that translates); a patch whose faces
-    move at different velocities (a rotating wall), and a depositing patch
-    that moves, stop the run, as does a mesh that moves: the faces are
-    taken where they start.
+    patch where the flow's condition there is a fixed value (noSlip,
+    movingWallVelocity, fixedValue: the fluid's no-slip value, as OpenFOAM's
+    PairCollision takes it), along each face's plane (a normal part is the
+    fluid's, through a wall that stays in place), taken at every step; a
+    wall under any other condition (zeroGradient, inletOutlet: the flow
+    crosses it) is at rest. It must be one velocity over the patch (a wall
+    that translates), to 1e-9 of the patch's largest velocity; a patch
+    whose faces move at different velocities (a rotating wall), and a
+    depositing patch that moves, stop the run, as does a mesh that moves:
+    the faces are taken where they start.
 
 SourceFiles
     WallFaces.C
