@@ -231,3 +231,28 @@ def test_inelastic_collapse_stops_with_on_invalid_scene_stop(tmp_path, collapsed
                      r".*onInvalidScene stop: the run stops here" % first, text), text[-3000:]
     _, measured = read_scene(g["directory"])
     assert measured["steps"] == first
+
+
+@pytest.mark.parametrize("law, E, warns", [("hertzJKR", materials.E, "JKR"),
+                                           ("hertzJKR", 1e7, None),
+                                           ("hertzDMT", 1e7, "DMT")],
+                         ids=["quartz JKR", "soft JKR", "soft DMT"])
+def test_tabor_parameter_recommends_dmt_or_jkr(tmp_path, law, E, warns):
+    """The Tabor parameter names the law of its range: hertzDMT below 0.1,
+    hertzJKR above 5. The paper's quartz (1.02) is outside JKR's range; a
+    1e7 Pa solid (about 370) is inside it, and outside DMT's, whose
+    warning names hertzJKR."""
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs.update(cohesion=law)
+    coeffs[law + "Coeffs"] = {"A": materials.A, "E": E, "nu": materials.NU}
+    g = gas(tmp_path / "gas", coeffs=coeffs, E=E, steps=3, n=100)
+    scene, _ = read_scene(g["directory"])
+    log = " ".join(log_of(g["directory"]).split())
+    mu = scene["taborParameter"]
+    assert (mu > 5) == (E < materials.E)
+    verdict = ("adhesion deforms the contact (JKR): cohesion hertzJKR" if mu > 5
+               else "between DMT and JKR (Maugis): hertzDMT and hertzJKR approximate")
+    assert verdict in log
+    assert ("outside the range of the deforming (JKR) adhesion" in log) == (warns == "JKR")
+    assert ("outside the range of the rigid (DMT) adhesion of cohesion hertzDMT (above 5: "
+            "cohesion hertzJKR)" in log) == (warns == "DMT")

@@ -101,10 +101,15 @@ HITS_PER_DICT = 40          # ... of these many wall hits each
 BAD_ENTRIES_PER_DICT = 1    # bad pair entries / wall hits among them
 N_BAD_DICTS = 200           # dictionaries with one bad coefficient: a call each
 
-LAWS = ("none", "hamakerContact", "hertzDMT", "constantImpulse")
+LAWS = ("none", "hamakerContact", "hertzDMT", "hertzJKR", "constantImpulse")
+# The laws whose e must be positive (no finite damping gives e = 0), and
+# those with E and nu
+TABULATED = ("hertzDMT", "hertzJKR")
+ELASTIC = ("hamakerContact",) + TABULATED
 LAW_KEYS = {
     "hamakerContact": ("A", "E", "nu", "Dc", "Ct"),
     "hertzDMT": ("A", "E", "nu", "Dc"),
+    "hertzJKR": ("A", "E", "nu", "Dc"),
     "constantImpulse": ("Jnc",),
 }
 SWITCHES = ("on", "off", "yes", "no", "true", "false")
@@ -203,8 +208,8 @@ def draw_wall_override(rng, walls):
             over[law + "Coeffs"] = draw_law_coeffs(rng, law)
     law = over.get("cohesion", walls["cohesion"])
     if rng.random() < 0.5:
-        over["e"] = draw_restitution(rng, law == "hertzDMT")
-    elif law == "hertzDMT" and walls["e"] == 0:
+        over["e"] = draw_restitution(rng, law in TABULATED)
+    elif law in TABULATED and walls["e"] == 0:
         over["e"] = 0.5
     if rng.random() < 0.4:
         over["f"] = draw_friction(rng)
@@ -217,7 +222,7 @@ def draw_wall_override(rng, walls):
 
 def draw_walls(rng):
     law = pick(rng, LAWS)
-    w = {"e": draw_restitution(rng, law == "hertzDMT"), "f": draw_friction(rng)}
+    w = {"e": draw_restitution(rng, law in TABULATED), "f": draw_friction(rng)}
     add_law(rng, w, law)
     w["deposition"] = pick(rng, SWITCHES)
     u = rng.random()
@@ -232,7 +237,7 @@ def draw_walls(rng):
 
 def draw_coeffs(rng, walls=False):
     law = pick(rng, LAWS)
-    c = {"e": draw_restitution(rng, law == "hertzDMT"), "f": draw_friction(rng),
+    c = {"e": draw_restitution(rng, law in TABULATED), "f": draw_friction(rng),
          "tangentialCriterion": pick(rng, ("paper", "none")),
          "agglomerateInertia": pick(rng, ("paper", "tensor")),
          "agglomeration": pick(rng, SWITCHES)}
@@ -247,8 +252,7 @@ def draw_coeffs(rng, walls=False):
 def draw_material(rng, coeffs):
     """The particles' constantProperties: the pair law's E and nu if it has
     them (the wall law requires the same), else any."""
-    law = coeffs[coeffs["cohesion"] + "Coeffs"] if coeffs["cohesion"] in ("hamakerContact",
-                                                                          "hertzDMT") else {}
+    law = coeffs[coeffs["cohesion"] + "Coeffs"] if coeffs["cohesion"] in ELASTIC else {}
     return {"youngsModulus": law.get("E", within(rng, E)),
             "poissonsRatio": law.get("nu", draw_poisson(rng))}
 
@@ -500,7 +504,7 @@ def law_energy_gain_possible(law, agglomeration_on, repeats):
     """The paper's law as printed: Jn,c > m* (1 + e) n.G leaves the pair
     approaching faster than it came; a bounce keeps that with agglomeration
     off, and with hamakerContact (whose Jn,c grows as n.G falls) after a
-    sliding pair's repeats. hertzDMT's Jn,c is at most m* (1 + e) n.G0,
+    sliding pair's repeats. hertzDMT's and hertzJKR's Jn,c is at most m* (1 + e) n.G0,
     and constantImpulse's repeats always end captured."""
     if law == "hamakerContact":
         return not agglomeration_on or repeats > 0
@@ -728,6 +732,7 @@ LAW_SPECS = {
     "hamakerContact": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5),
                        "Dc": DC_RANGE, "Ct": scalar(*CT, required=False)},
     "hertzDMT": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE},
+    "hertzJKR": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE},
     "constantImpulse": {"Jnc": scalar(*JNC)},
 }
 TYPOS = ("ee", "F", "Ctt", "roughnes", "tangentialcriterion", "cohesionModel", "agglomerate",
@@ -739,7 +744,7 @@ def sites(doc, hit_patch):
     spec: [(path, spec)]; and the dictionaries whose keys are checked."""
     C = ("cohesiveHardSphereCoeffs",)
     c = doc[C[0]]
-    out = [(C + ("e",), scalar(0, c["cohesion"] != "hertzDMT", 1, True)),
+    out = [(C + ("e",), scalar(0, c["cohesion"] not in TABULATED, 1, True)),
            (C + ("f",), scalar(0, True)),
            (C + ("tangentialCriterion",), ("word", ("paper", "none"), True)),
            (C + ("agglomerateInertia",), ("word", ("paper", "tensor"), True)),
@@ -763,7 +768,7 @@ def sites(doc, hit_patch):
         checked.append(W)
         eff = wall_coeffs_for(walls, hit_patch)
         # every hit but the first takes walls' own coefficients
-        spec = {"e": scalar(0, walls["cohesion"] != "hertzDMT", 1, True), "f": scalar(0, True),
+        spec = {"e": scalar(0, walls["cohesion"] not in TABULATED, 1, True), "f": scalar(0, True),
                 "cohesion": ("word", LAWS, True), "deposition": ("switch", True),
                 "roughness": scalar(0, True, 90, True)}
         for k in spec:
@@ -778,7 +783,7 @@ def sites(doc, hit_patch):
         if over is not None:
             # an override's keywords may be left out: walls' own stand in
             P = W + ("patches", hit_patch)
-            ospec = dict(spec, e=scalar(0, eff["cohesion"] != "hertzDMT", 1, True, False),
+            ospec = dict(spec, e=scalar(0, eff["cohesion"] not in TABULATED, 1, True, False),
                          f=scalar(0, True, required=False),
                          cohesion=("word", LAWS, False), deposition=("switch", False),
                          roughness=scalar(0, True, 90, True, False))
@@ -788,7 +793,7 @@ def sites(doc, hit_patch):
             if "cohesion" in over:
                 law_sites(P, over["cohesion"], required=False)
         out.append((("constantProperties",), ("dict", True)))
-        if eff["cohesion"] in ("hamakerContact", "hertzDMT"):
+        if eff["cohesion"] in ELASTIC:
             out.append((("constantProperties", "youngsModulus"), E_RANGE))
             out.append((("constantProperties", "poissonsRatio"), scalar(-1, False, 0.5)))
     return out, checked
@@ -856,7 +861,7 @@ def mutate(rng, doc, hit_patch, prefer=None):
     elif prefer == "seed":
         what = "type"
     if what == "mismatch" and "constantProperties" in doc \
-            and doc["cohesiveHardSphereCoeffs"]["cohesion"] in ("hamakerContact", "hertzDMT"):
+            and doc["cohesiveHardSphereCoeffs"]["cohesion"] in ELASTIC:
         key = pick(rng, ("youngsModulus", "poissonsRatio"))
         doc["constantProperties"][key] *= 1 + pick(rng, (1e-6, -1e-6, 0.5))
         if key == "poissonsRatio" and not -1 < doc["constantProperties"][key] < 0.5:
@@ -1172,7 +1177,8 @@ def test_fuzz_walls_that_is_not_a_dictionary_is_named(what):
     ("hamakerContact", "E", 1e155, "[1000, 1e+13]"),
     ("hamakerContact", "Ct", 1e300, "[0.01, 100]"),
     ("hertzDMT", "A", 1e-167, "0 or [1e-25, 1e-16]"),
-    ("hertzDMT", "Dc", 2e-54, "[1e-11, 1e-08]")])
+    ("hertzDMT", "Dc", 2e-54, "[1e-11, 1e-08]"),
+    ("hertzJKR", "E", 1e-300, "[1000, 1e+13]")])
 def test_fuzz_extreme_coefficients_are_named(law, key, value, allowed):
     """Coefficients of extreme magnitude, beyond which the laws' arithmetic
     leaves the double range (hamakerContact's sqr(E*) above E = 2.7e154 Pa;

@@ -301,7 +301,7 @@ def test_tabor_parameter_reported_once_per_pair_type_and_warned():
                                        rel=1e-5)
             assert (mu > 0.1) == warned
         # A FOAM Warning from the law for each type outside the range
-        assert log.count("hertzDMT::report") == (2 if warned else 0)
+        assert log.count("tabulatedContact::report") == (2 if warned else 0)
         assert log.count("outside DMT's range") == (2 if warned else 0)
     assert hs.tabor_parameter(PAIR.rEff, PAIR.A, PAIR.E, PAIR.nu) == pytest.approx(1.02, abs=0.01)
 

@@ -83,7 +83,7 @@ BAD_WORDS = [
     ("tangentialCriterion", "Eq21", "(paper none)"),
     ("agglomerateInertia", "matrix", "(paper tensor)"),
     ("agglomeration", "maybe", "on/off"),
-    ("cohesion", "liquidBridge", "constantImpulse hamakerContact hertzDMT none"),
+    ("cohesion", "liquidBridge", "constantImpulse hamakerContact hertzDMT hertzJKR none"),
 ]
 
 

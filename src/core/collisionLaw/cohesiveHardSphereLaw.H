@@ -47,7 +47,7 @@ Usage
     tangentialCriterion  paper;     // paper: Eq. 21 as printed | none: Eq. 20 alone
     agglomerateInertia   paper;     // paper: Eq. 26 scalar | tensor: 3-D dumbbell
     agglomeration        on;        // off: every collision bounces
-    cohesion             hamakerContact;   // none | hamakerContact | hertzDMT | constantImpulse
+    cohesion             hamakerContact;   // none | hamakerContact | hertzDMT | hertzJKR | constantImpulse
     hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; Dc 2e-10; Ct 1.43; }
     hertzDMTCoeffs { A 1e-19; E 7e10; nu 0.16; Dc 2e-10; }
     constantImpulseCoeffs { Jnc 1e-14; }

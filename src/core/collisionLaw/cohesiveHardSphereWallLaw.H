@@ -58,7 +58,7 @@ Usage
     {
         e            0.9;            // particle-wall restitution [-], [0, 1]
         f            0.15;           // particle-wall friction [-], >= 0
-        cohesion     hamakerContact; // none | hamakerContact | hertzDMT | constantImpulse
+        cohesion     hamakerContact; // none | hamakerContact | hertzDMT | hertzJKR | constantImpulse
         hamakerContactCoeffs { A 1e-19; E 2e11; nu 0.3; }  // A particle-wall; E, nu of the wall
         deposition   on;             // on: fixed where it touched | off
         roughness    0;              // [deg], [0, 90]; 0: smooth

@@ -26,7 +26,7 @@ Description
 Usage
     In cohesiveHardSphereCoeffs, or its walls dictionary:
     \verbatim
-    cohesion        hamakerContact;     // none | hamakerContact | hertzDMT | constantImpulse
+    cohesion        hamakerContact;     // none | hamakerContact | hertzDMT | hertzJKR | constantImpulse
     hamakerContactCoeffs { A 1e-19; E 7e10; nu 0.16; }
     \endverbatim
     A caller, with coeffs that dictionary:
@@ -95,6 +95,9 @@ public:
         //- Largest Tabor parameter for which rigid (DMT) adhesion holds
         //  (Johnson & Greenwood 1997: DMT below 0.1, JKR above 5)
         static constexpr scalar maxDMTTabor = 0.1;
+
+        //- Smallest Tabor parameter for which deforming (JKR) adhesion holds
+        static constexpr scalar minJKRTabor = 5;
 
         //- The magnitudes the laws accept, an order beyond the materials
         //  in use at either end: beyond them a value is a slip of units,
@@ -233,6 +236,14 @@ public:
         virtual scalar taborParameter(const scalar rEff) const
         {
             return -1;
+        }
+
+        //- Whether the law's adhesion deforms the contact (JKR's, for Tabor
+        //  parameters above minJKRTabor) rather than acting on a rigid one
+        //  (DMT's, below maxDMTTabor)
+        virtual bool deformingAdhesion() const
+        {
+            return false;
         }
 };
 

@@ -26,12 +26,12 @@ Description
 
     In units of the overlap delta0 = (F/K)^(2/3), K = (4/3) E* sqrt(r*), at
     which Hertz balances adhesion, and the speed V = sqrt(F delta0/m*), the
-    contact is x'' = 1 - x^(3/2) - alpha sqrt(3/2) x^(1/4) x': it depends
-    on alpha alone. So once, at construction, alpha is found from e, the
-    critical reduced approach speed vc below which the pair never
-    separates, and the effective restitution e_eff(v) = departure
-    speed/approach speed tabulated from vc to 1e4 vc. A collision
-    interpolates the table, so that e_eff never leaves
+    contact is x'' = 1 - x^(3/2) - alpha sqrt(3/2) x^(1/4) x' (hertzForce):
+    it depends on alpha alone. So once, at construction, alpha is found
+    from e, the critical reduced approach speed vc below which the pair
+    never separates, and the effective restitution e_eff(v) = departure
+    speed/approach speed tabulated from vc to 1e4 vc (tabulatedContact). A
+    collision interpolates the table, so that e_eff never leaves
     [0, e_eff(1e4 vc)] < e; the log gives the error measured against
     direct integration. Beyond the table the deficit e - e_eff falls as
     v^(-6/5).
@@ -77,6 +77,8 @@ SourceFiles
     hertzDMT.C
 
 See also
+    Foam::tabulatedContact
+    Foam::cohesionModels::hertzJKR
     Foam::cohesionModel
     Foam::cohesionModels::hamakerContact
     Foam::PairHertzDMT
@@ -87,9 +89,7 @@ See also
 #ifndef hertzDMT_H
 #define hertzDMT_H
 
-#include "cohesionModel.H"
-#include "scalarList.H"
-#include "HashSet.H"
+#include "tabulatedContact.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -104,75 +104,21 @@ namespace cohesionModels
 
 class hertzDMT
 :
-    public cohesionModel
+    public tabulatedContact
 {
-public:
+protected:
 
-    // Static data
+    // Protected Member Functions
 
-        //- Intervals of the table
-        static const label nIntervals = 128;
+        //- The reduced contact's departure speed (hertzForce)
+        virtual scalar departure(const scalar v, const scalar floor) const;
 
-        //- Largest approach speed of the table over the critical one
-        static const scalar tableSpan;
-
-
-
-private:
-
-    // Private data
-
-        //- Hamaker constant [J]
-        scalar A_;
-
-        //- Effective Young's modulus of the contact [Pa]
-        scalar EEff_;
-
-        //- Surface separation at contact [m]
-        scalar Dc_;
-
-        //- The model's normal restitution [-]
-        scalar e_;
-
-        //- Tsuji's damping coefficient whose dry restitution is e [-]
-        scalar alpha_;
-
-        //- Every pair departs at e times its approach: A = 0 or e = 1
-        bool noLoss_;
-
-        //- Critical reduced approach speed [-]
-        scalar vCrit_;
-
-        //- Table step in q = sqrt(ln(v/vCrit))
-        scalar dq_;
-
-        //- Effective restitution at the table's speeds
-        scalarList eEff_;
-
-        //- Its derivative in q there
-        scalarList slope_;
-
-        //- Largest interpolation error measured at construction [-]
-        scalar errorBound_;
-
-        //- Quantised log(r*) of the pair types reported so far
-        mutable labelHashSet reported_;
-
-        //- r* of the last collision, reported [m]
-        mutable scalar lastREff_;
-
-
-    // Private Member Functions
-
-        //- Build the table and measure its error
-        void tabulate();
-
-        //- Effective restitution at reduced approach speed v > vCrit,
-        //  interpolated
-        scalar eEffInterpolated(const scalar v) const;
-
-        //- Log the Tabor parameter of a new pair type, once
-        void report(const scalar mEff, const scalar rEff) const;
+        //- Outside DMT's range: mu > maxDMTTabor
+        virtual bool outsideTaborRange
+        (
+            const scalar mu,
+            OStringStream& msg
+        ) const;
 
 
 public:
@@ -197,32 +143,8 @@ public:
 
     // Member Functions
 
-        //- Tsuji's alpha (eta = alpha sqrt(m* k_n), k_n the Hertz tangent
-        //  stiffness 2 E* sqrt(r* delta)) whose dry head-on restitution is
-        //  e in (0, 1), at any speed; the law's own, for the soft-sphere
-        //  pair model hertzDMT too
-        static scalar tsujiAlpha(const scalar e);
-
-        //- Effective Young's modulus of the contact (of two particles, or
-        //  of particle and wall) [Pa]
-        scalar EEff() const
-        {
-            return EEff_;
-        }
-
-        //- Speed unit V of a pair [m/s]
-        scalar speedUnit(const scalar mEff, const scalar rEff) const;
-
-        //- Tabor parameter of a pair (hamakerTabor) [-]
-        virtual scalar taborParameter(const scalar rEff) const;
-
-        //- Jn,c giving the resolved contact's departure, or capture
-        virtual impulse Jnc
-        (
-            const scalar mEff,
-            const scalar rEff,
-            const scalar nG0
-        ) const;
+        //- Speed unit V = sqrt(F delta0/m*) of a pair [m/s]
+        virtual scalar speedUnit(const scalar mEff, const scalar rEff) const;
 };
 
 

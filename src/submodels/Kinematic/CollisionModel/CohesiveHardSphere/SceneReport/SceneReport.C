@@ -215,9 +215,11 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
         say
         (
             "Tabor parameter", tabor, "",
-            tabor <= cohesionModel::maxDMTTabor ? "rigid (DMT) adhesion holds"
-          : tabor <= 5 ? "between DMT and JKR (Maugis): DMT approximate"
-          : "adhesion deforms the contact (JKR)"
+            tabor <= cohesionModel::maxDMTTabor
+          ? "rigid (DMT) adhesion holds: cohesion hertzDMT"
+          : tabor < cohesionModel::minJKRTabor
+          ? "between DMT and JKR (Maugis): hertzDMT and hertzJKR approximate"
+          : "adhesion deforms the contact (JKR): cohesion hertzJKR"
         );
     }
 
@@ -237,14 +239,26 @@ void Foam::SceneReport<CloudType>::describe(const scalar deltaT)
             << " the collisions are found on are first order in it."
             << " Reduce deltaT." << endl;
     }
-    if (tabor > cohesionModel::maxDMTTabor)
+    const bool deforming = law_.cohesion().deformingAdhesion();
+    if (!deforming && tabor > cohesionModel::maxDMTTabor)
     {
         WarningInFunction
             << "Tabor parameter " << tabor << " (above "
             << cohesionModel::maxDMTTabor
             << "): the contact deforms under adhesion, outside the range of"
             << " the rigid (DMT) adhesion of cohesion "
-            << law_.cohesion().type() << '.' << endl;
+            << law_.cohesion().type() << " (above "
+            << cohesionModel::minJKRTabor << ": cohesion hertzJKR)." << endl;
+    }
+    if (deforming && tabor >= 0 && tabor < cohesionModel::minJKRTabor)
+    {
+        WarningInFunction
+            << "Tabor parameter " << tabor << " (below "
+            << cohesionModel::minJKRTabor
+            << "): the contact is stiffer than JKR's, outside the range of"
+            << " the deforming (JKR) adhesion of cohesion "
+            << law_.cohesion().type() << " (below "
+            << cohesionModel::maxDMTTabor << ": cohesion hertzDMT)." << endl;
     }
 }
 

@@ -1,0 +1,241 @@
+/*---------------------------------------------------------------------------*\
+    cohesiveHardSphere: a cohesive hard-sphere collision model with
+    agglomeration for OpenFOAM's Lagrangian kinematic clouds.
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Class
+    Foam::tabulatedContact
+
+Description
+    The base of the cohesion laws that give the hard sphere the normal
+    outcome of a resolved head-on adhesive contact with Tsuji's damping
+    (hertzDMT, hertzJKR): the coefficients they share, the table of the
+    effective restitution in the contact's own units, and the impulse.
+
+    In the contact's units (a law's speedUnit V of a pair) the reduced
+    contact depends on Tsuji's alpha alone, which the model's e gives. So
+    once, at construction, the critical reduced approach speed vc below
+    which the pair never separates is found by bisection and the effective
+    restitution e_eff(v) = departure speed/approach speed tabulated on 129
+    speeds from vc to 1e4 vc, evenly in q = sqrt(ln(v/vc)), where e_eff
+    rises linearly from zero; a monotone cubic interpolates it, and beyond
+    the table the deficit e - e_eff falls as v^(-6/5) (the adhesion's work
+    against the damped Hertz overlap). The log gives the interpolation
+    error measured against direct integration.
+
+    Head-on approach speed u = n.G0, v = u/V:
+    - v > vc, the resolved contact separates: Jn,c = m* (e - e_eff) u, so
+      that the law's departure normal speed e u - Jn,c/m* is e_eff u;
+    - v <= vc, it sticks: Jn,c = m* (1 + e) u, which cancels Jn,a and
+      passes Eq. 20 by m* u.
+    tc = 0: the impulse is not a force over a time. Each pair type
+    (effective radius) logs its Tabor parameter when it first collides,
+    with a warning outside the law's range of it.
+
+SourceFiles
+    tabulatedContact.C
+
+See also
+    Foam::reducedContact
+    Foam::cohesionModels::hertzDMT
+    Foam::cohesionModels::hertzJKR
+    doc/cohesion.md
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef tabulatedContact_H
+#define tabulatedContact_H
+
+#include "cohesionModel.H"
+#include "scalarList.H"
+#include "HashSet.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class tabulatedContact Declaration
+\*---------------------------------------------------------------------------*/
+
+class tabulatedContact
+:
+    public cohesionModel
+{
+public:
+
+    // Static data
+
+        //- Intervals of the table
+        static const label nIntervals = 128;
+
+        //- Largest approach speed of the table over the critical one
+        static const scalar tableSpan;
+
+
+private:
+
+    // Private data
+
+        //- Hamaker constant [J]
+        scalar A_;
+
+        //- Effective Young's modulus of the contact [Pa]
+        scalar EEff_;
+
+        //- Surface separation at contact [m]
+        scalar Dc_;
+
+        //- The model's normal restitution [-]
+        scalar e_;
+
+        //- Tsuji's damping coefficient whose dry restitution is e [-]
+        scalar alpha_;
+
+        //- Every pair departs at e times its approach (A = 0, or a law
+        //  without hysteresis at e = 1)
+        bool noLoss_;
+
+        //- Critical reduced approach speed [-]
+        scalar vCrit_;
+
+        //- Table step in q = sqrt(ln(v/vCrit))
+        scalar dq_;
+
+        //- Effective restitution at the table's speeds
+        scalarList eEff_;
+
+        //- Its derivative in q there
+        scalarList slope_;
+
+        //- Largest interpolation error measured at construction [-]
+        scalar errorBound_;
+
+        //- Quantised log(r*) of the pair types reported so far
+        mutable labelHashSet reported_;
+
+        //- r* of the last collision, reported [m]
+        mutable scalar lastREff_;
+
+
+    // Private Member Functions
+
+        //- Effective restitution at reduced approach speed v > vCrit,
+        //  interpolated
+        scalar eEffInterpolated(const scalar v) const;
+
+        //- Log the Tabor parameter of a new pair type, once
+        void report(const scalar mEff, const scalar rEff) const;
+
+
+protected:
+
+    // Protected Member Functions
+
+        //- The law's departure speed at reduced approach speed v, 0 once
+        //  below floor (reducedContact::departure)
+        virtual scalar departure(const scalar v, const scalar floor) const
+            = 0;
+
+        //- Whether mu is outside the law's range of the Tabor parameter,
+        //  and if so what to say of it
+        virtual bool outsideTaborRange(const scalar mu, OStringStream& msg)
+            const = 0;
+
+        //- Tabulate, and log what was found (stiffness: the k_n of the
+        //  law's damping); noLoss: every pair departs at e times its
+        //  approach, Jn,c = 0 (why: what the log says)
+        void tabulate
+        (
+            const bool noLoss,
+            const char* why,
+            const char* stiffness
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Read A, E, nu, Dc of <type>Coeffs and e of coeffs
+        tabulatedContact
+        (
+            const dictionary& coeffs,
+            const dictionary* particleMaterial,
+            const word& type
+        );
+
+
+    //- Destructor
+    virtual ~tabulatedContact() = default;
+
+
+    // Member Functions
+
+        //- Hamaker constant [J]
+        scalar A() const
+        {
+            return A_;
+        }
+
+        //- Effective Young's modulus of the contact (of two particles, or
+        //  of particle and wall) [Pa]
+        scalar EEff() const
+        {
+            return EEff_;
+        }
+
+        //- Surface separation at contact [m]
+        scalar Dc() const
+        {
+            return Dc_;
+        }
+
+        //- The model's normal restitution
+        scalar e() const
+        {
+            return e_;
+        }
+
+        //- Tsuji's alpha of e
+        scalar alpha() const
+        {
+            return alpha_;
+        }
+
+        //- Tsuji's alpha (eta = alpha sqrt(m* k_n), k_n the Hertz tangent
+        //  stiffness 2 E* sqrt(r* delta)) whose dry head-on restitution is
+        //  e in (0, 1), at any speed; the laws' own, for the soft-sphere
+        //  pair model hertzDMT too
+        static scalar tsujiAlpha(const scalar e);
+
+        //- Speed unit V of a pair [m/s]
+        virtual scalar speedUnit(const scalar mEff, const scalar rEff) const
+            = 0;
+
+        //- Tabor parameter of a pair (hamakerTabor) [-]
+        virtual scalar taborParameter(const scalar rEff) const;
+
+        //- Jn,c giving the resolved contact's departure, or capture
+        virtual impulse Jnc
+        (
+            const scalar mEff,
+            const scalar rEff,
+            const scalar nG0
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
