@@ -23,7 +23,11 @@ Parts (--part, default all):
 - accuracy-channel (not in all): the same in the tutorial's channel, short
   and at the gas's area fraction: accuracy_channel.csv,
   accuracy_channel_runs.csv, accuracy.png's second row;
-- stability: where each method breaks (stability_*.csv and .png).
+- stability: where each method breaks (stability_*.csv and .png);
+- compat (not in all): OpenFOAM's colliding-cloud tutorials (hopper,
+  mixerVesselAMI2D, Goldschmidt) with the hard sphere against their stock
+  pairCollision over the same steps, interleaved, and the scene report's
+  verdict: compat.csv and the table it prints (doc/compatibility.md).
 
     source scripts/env.sh
     python3 scripts/benchmark.py                       # all parts, about 25 minutes
@@ -40,6 +44,7 @@ import sys
 
 from cohesivehs.benchmark.accuracy import part_accuracy, part_accuracy_channel
 from cohesivehs.benchmark.calibrate import part_calibrate
+from cohesivehs.benchmark.compat import part_compat
 from cohesivehs.benchmark.core import SOLVER, calibrate, format_table
 from cohesivehs.benchmark.scaling import part_scaling
 from cohesivehs.benchmark.speed import part_speed
@@ -67,7 +72,7 @@ def parse_args(argv=None):
                    help="where the CSV/PNG go (cases under OUT/cases)")
     p.add_argument("--part", choices=("all", "calibrate", "table", "accuracy",
                                       "accuracy-channel", "stability",
-                                      "scaling", "speed"),
+                                      "scaling", "speed", "compat"),
                    default="all", help="what to run")
     p.add_argument("--sizes", default=FULL_SIZES,
                    help="particle counts of the table, comma-separated; with --quick "
@@ -112,6 +117,8 @@ def main(argv=None):
         part_stability(a.out, a.quick, cal)
     if a.part in ("all", "scaling"):
         part_scaling(a.out, a.quick)
+    if a.part == "compat":               # not in all: OpenFOAM's tutorials
+        part_compat(a.out, a.quick)
     if a.part in ("all", "speed"):
         part_speed(a.out, a.quick, a.speed_scenes.split(",") if a.speed_scenes else None)
     return 0

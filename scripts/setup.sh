@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up a Debian 12 machine for this project and build it:
-#   - installs Debian's openfoam (v1912), a C++ tool chain, Python with numpy,
+#   - installs Debian's openfoam (v1912) and its examples (the tutorials of
+#     validation/compat, with m4), a C++ tool chain, Python with numpy,
 #     matplotlib and pytest, where missing;
 #   - takes headers and wmake from Debian's own source package of the same
 #     version (OpenFOAM itself is never built);
@@ -69,6 +70,9 @@ case "$installed" in
     *) die "openfoam $installed is installed, but this project needs 1912.*" ;;
 esac
 aptInstall g++ make bzip2 ca-certificates
+# OpenFOAM's own tutorials, for the compatibility tier (validation/compat);
+# m4 makes the blockMeshDict of one of them (mixerVesselAMI2D)
+aptInstall openfoam-examples m4
 
 # ---- Python ------------------------------------------------------------------
 if ! python3 -c 'import numpy, matplotlib, pytest' 2>/dev/null; then

@@ -19,10 +19,12 @@ sys.path.insert(0, HERE)
 #   the set-up; no OpenFOAM case run;
 # - cloud/ (cloud): tests that run OpenFOAM cases, serially;
 # - parallel/ (mpi): tests that run decomposed cases (decomposePar, mpirun;
-#   `-m "not mpi"` leaves them out).
+#   `-m "not mpi"` leaves them out);
+# - compat/ (compat): OpenFOAM's colliding-cloud tutorials with the model,
+#   serial and decomposed, a few minutes (`-m "not compat"` leaves them out).
 # A test module belongs in one of them: a test elsewhere under validation/
 # stops the collection.
-TIERS = {"unit": "fast", "cloud": "cloud", "parallel": "mpi"}
+TIERS = {"unit": "fast", "cloud": "cloud", "parallel": "mpi", "compat": "compat"}
 
 
 def pytest_configure(config):
@@ -33,6 +35,8 @@ def pytest_configure(config):
                             "serially")
     config.addinivalue_line("markers", "mpi: validation/parallel: tests that run decomposed "
                             "cases with mpirun (-m 'not mpi' leaves them out)")
+    config.addinivalue_line("markers", "compat: validation/compat: OpenFOAM's colliding-cloud "
+                            "tutorials with the model (-m 'not compat' leaves them out)")
 
 
 def pytest_collection_modifyitems(config, items):

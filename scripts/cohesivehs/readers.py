@@ -26,7 +26,8 @@ Only ASCII files are read (``writeFormat ascii;``), plain or gzipped
   postProcessing/<cloud>/cohesiveHardSphere/<startTime>/collisions.dat
   (columns Time, collisions, bounces, agglomerations, repeats,
   wallCollisions, parcels; a '#' header names them), over restarts;
-- read_contacts: the contactCounter's counts (pairCollision's contacts).
+- read_contacts: the contactCounter's counts (pairCollision's contacts);
+- read_scene: the scene report's blocks scene and measured.
 """
 
 import gzip
@@ -538,6 +539,29 @@ def read_collisions(case, cloud="kinematicCloud"):
                                    np.nan)
     out["folders"] = [name for t, name in folders]
     return out
+
+
+class SceneError(RuntimeError):
+    """A case without a scene report, or one that cannot be read."""
+
+
+def read_scene(case, cloud="kinematicCloud"):
+    """The scene report of the run of ``case`` that started last,
+    postProcessing/<cloud>/cohesiveHardSphere/<startTime>/scene: its blocks
+    (scene, measured) as two dicts, numbers as floats, words as strings."""
+    base, folders = output_folders(case, cloud, "scene")
+    if not folders:
+        raise SceneError("%s has no %s/<startTime>/scene" % (case, base))
+    with open(os.path.join(base, folders[-1][1], "scene")) as fh:
+        text = _COMMENTS.sub("", fh.read())
+    blocks = []
+    for name in ("scene", "measured"):
+        m = re.search(r"\b%s\s*\{([^{}]*)\}" % name, text)
+        if m is None:
+            raise SceneError("%s: no block %s" % (base, name))
+        blocks.append({k: (float(v) if re.fullmatch(r"[-+0-9.eE]+", v) else v)
+                       for k, v in re.findall(r"(\w+)\s+([^;\s]+);", m.group(1))})
+    return blocks[0], blocks[1]
 
 
 class DepositionError(RuntimeError):

@@ -2,9 +2,8 @@
 report's file read back, a case's solver log, and a packed bed that
 collapses (validation/cloud/test_scene.py, validation/parallel)."""
 import os
-import re
 
-from cohesivehs import materials
+from cohesivehs import materials, readers
 from cohesivehs.cases import gas as hdg
 
 from support.cloud import set_entry
@@ -14,16 +13,7 @@ SOLVER = "icoUncoupledKinematicParcelFoam"
 
 def read_scene(directory):
     """The report's two blocks as dicts of floats (coupled as a word)."""
-    path = os.path.join(directory, "postProcessing", "kinematicCloud", "cohesiveHardSphere",
-                        "0", "scene")
-    with open(path) as fh:
-        text = fh.read()
-    blocks = {}
-    for name in ("scene", "measured"):
-        body = re.search(r"\b%s\s*\{([^{}]*)\}" % name, text).group(1)
-        blocks[name] = {k: (float(v) if re.fullmatch(r"[-+0-9.eE]+", v) else v)
-                        for k, v in re.findall(r"(\w+)\s+([^;\s]+);", body)}
-    return blocks["scene"], blocks["measured"]
+    return readers.read_scene(directory)
 
 
 def log_of(directory):

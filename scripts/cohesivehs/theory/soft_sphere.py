@@ -113,6 +113,19 @@ def alpha_for_restitution(e, E=1e6, nu=NU, d=D, rho=RHO):
     return 0.5 * (lo + hi)
 
 
+def restitution_for_alpha(alpha):
+    """The normal restitution e of pairSpringSliderDashpot's (and
+    wallSpringSliderDashpot's) damping alpha without cohesion: Tsuji et
+    al.'s law (b = 3/2, a damping alpha sqrt(M kN) delta^(1/4)) scales to
+    x'' = -x^(3/2) - alpha x^(1/4) x', so that e depends on alpha alone
+    (not on speed, size, density or modulus; it has no closed form): the
+    head-on contact integrated (head_on, to about 1e-6 in e)."""
+    if alpha < 0:
+        raise ValueError("alpha must be >= 0, not %r" % alpha)
+    _, vout = head_on([0.1], 1e6, NU, D, RHO, alpha, 0.0, steps_per_contact=8000)
+    return float(min(1.0, vout[0] / 0.1))
+
+
 def critical_speed(gamma, E, nu, d, rho, alpha, lo=1e-5, hi=10.0, rounds=4, points=24):
     """The approach speed below which a head-on pair sticks (a grid of speeds,
     refined: relative bracket about 1e-5)."""
