@@ -10,11 +10,9 @@ the parcel count the tracking reports at every step is the model's
 collisions.dat count), and its scene report's verdict is recorded and
 checked: the packed hopper needs a soft sphere from its first step (and
 onInvalidScene stop stops it there); the mixer's moving mesh is refused at
-once. Strict xfails are the smallest reproducers of the model's limits the
-tutorials meet: decomposed in three or more slabs, as the hopper (4 1 1) and
-Goldschmidt (1 6 1) are, the model stops with MPI_ERR_TRUNCATE in the first
-step; Goldschmidt's inflow through its wall patches top and bottom is taken
-for a turning wall at its second step.
+once. Each tutorial also runs on its own decomposition (the hopper's
+(4 1 1), Goldschmidt's (1 6 1)), and Goldschmidt's walls top and bottom,
+which its inflow crosses (zeroGradient there), are walls at rest.
 """
 import re
 import time
@@ -26,14 +24,8 @@ from cohesivehs import readers
 from cohesivehs.cases import compat
 
 HOPPER_STEPS = 100      # from the lattice: about 0.05 s a step serially
-GOLD_STEPS = 1          # Goldschmidt stops at its second step (the xfail below)
+GOLD_STEPS = 200        # Goldschmidt: of its 250 000 (5 s at 2e-5 s)
 TIMEOUT = 240           # s, each run: a hang fails
-
-
-SLABS = pytest.mark.xfail(strict=True, raises=RuntimeError,
-                          reason="decomposed in 3 or more slabs ((3 1 1), (4 1 1), (1 6 1)) "
-                          "the model stops with MPI_ERR_TRUNCATE in its first step; (2 1 1), "
-                          "(1 2 1) and (2 2 1) run")
 
 
 def prepared(tmp_path_factory, name, steps, **kw):
@@ -104,11 +96,16 @@ def test_hopper_stops_at_its_verdict_with_on_invalid_scene_stop(tmp_path):
     assert measured["steps"] == 1 and measured["contactVerdictStep"] == 1
 
 
-@SLABS
 def test_hopper_on_the_tutorials_decomposition(tmp_path):
-    case = compat.prepare("hopperInitialState", str(tmp_path / "hopper"), 2)
+    """The tutorial's own decomposeParDict, (4 1 1) slabs: its 3300 parcels
+    at every step, books exact, the verdict as serially."""
+    steps = 10
+    case = compat.prepare("hopperInitialState", str(tmp_path / "hopper"), steps)
     compat.run(case, ranks=4, timeout=TIMEOUT)
-    assert_exact_books(case)
+    b = assert_exact_books(case)
+    assert b["counted"] == [3300] * steps
+    v = compat.verdict(case)
+    assert v["contactVerdictStep"] == 1 and v["recommends"].startswith("soft sphere")
 
 
 @pytest.mark.parametrize("ranks", [1, 4])
@@ -136,30 +133,19 @@ def test_mixer_moving_mesh_is_refused_at_once(tmp_path):
     assert log.count("Time = ") == 1
 
 
-@pytest.mark.parametrize("ranks, n", [(1, None), (2, (1, 2, 1)),
-                                      pytest.param(6, None, marks=SLABS)])
-def test_goldschmidt_first_step(tmp_path, ranks, n):
+@pytest.mark.parametrize("ranks, n", [(1, None), (2, (1, 2, 1)), (6, None)])
+def test_goldschmidt_first_steps(tmp_path, ranks, n):
     """The fluidised column, DPMFoam, serially, on 2 ranks and on its own
-    (1 6 1): books exact, its loose bed has no collision in its first step
-    (a hard-sphere scene so far)."""
+    (1 6 1): books exact at every step, its loose bed a hard-sphere scene
+    (no verdict for a soft sphere) in its first steps; its walls top and
+    bottom, which the inflow crosses, at rest."""
     case = compat.prepare("Goldschmidt", str(tmp_path / "column"), GOLD_STEPS)
     assert case["coeffs"]["e"] == pytest.approx(0.97229, abs=1e-4)
     compat.run(case, ranks=ranks, n=n, timeout=TIMEOUT)
     b = assert_exact_books(case)
-    assert b["counted"] == [24750]
+    assert b["counted"] == [24750] * GOLD_STEPS
     v = compat.verdict(case)
     assert v["contactVerdictStep"] == -1 and v["collapseStep"] == -1
-
-
-@pytest.mark.xfail(strict=True, raises=RuntimeError,
-                   reason="the wall patches top and bottom carry the column's inflow "
-                   "(U.air through them, not along them): WallFaces compares whole face "
-                   "velocities to 1e-9 and stops at step 2 ('moves at velocities ... not "
-                   "one that turns')")
-def test_goldschmidt_runs_past_its_second_step(tmp_path):
-    case = compat.prepare("Goldschmidt", str(tmp_path / "column"), 3)
-    compat.run(case, timeout=TIMEOUT)
-    assert_exact_books(case)
 
 
 def test_decomposed_hopper_against_serial(hopper, hopper_decomposed):

@@ -15,8 +15,7 @@ ROWS = {
     "hopperInitialState": (100, "from the tutorial's lattice"),
     "hopperEmptying": (100, "from hopperInitialState after its steps (mapFields)"),
     "mixerVesselAMI2D": (20, "not supported: moving mesh (stops at step 1)"),
-    "Goldschmidt": (1, "1 step, start-up included: stops at step 2 (wall patches "
-                       "with inflow)"),
+    "Goldschmidt": (50, "of its 250 000 steps: its loose bed, no collision yet"),
 }
 
 
