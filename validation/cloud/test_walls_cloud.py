@@ -12,7 +12,6 @@ import copy
 import math
 import os
 import re
-import shutil
 import subprocess
 
 import numpy as np
@@ -22,45 +21,13 @@ from cohesivehs import calculator as cc
 from cohesivehs import foamfile, materials, readers
 from cohesivehs.cases import gas as hdg
 
-from support.cloud import D, TUTORIAL, set_entry, spheres_of
-from support.walls import (DOWN, JNC, WALLS, assert_deposit_run, collisions_dat, deposit_gas,
-                           pair_coeffs, walls_with)
+from support.cloud import D, set_entry, spheres_of
+from support.walls import (DOWN, JNC, R1, SPINNING, WALLS, assert_deposit_run, collisions_dat,
+                           deposit_gas, pair_coeffs, sliding_walls, spinning_wall_velocity,
+                           turntable_case, wall_case, walls_with)
 
 
 # ------------------------------------------------------------------- cloud
-
-R1 = 7.5e-6           # particle 1 of the Fig. 4 box, 15 um
-
-
-def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardSphere"):
-    """The Fig. 4 box with particle 1 at (200, y0) um moving at U towards
-    the bottom wall, particle 2 at rest far away, the walls law on."""
-    shutil.copytree(os.path.join(TUTORIAL, "classic"), directory)
-    props = os.path.join(directory, "constant", "kinematicCloudProperties")
-    with open(props) as fh:
-        text = fh.read()
-    text = text.replace("U0              (0.07 0 0);", "U0              (%r %r 0);" % U)
-    text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
-    text = text.replace("cohesion             none;",
-                        "cohesion             none;\n        walls\n        {\n"
-                        + foamfile.foam_dict(walls, "            ") + "\n        }")
-    text = text.replace("patchInteractionModel standardWallInteraction;",
-                        "patchInteractionModel %s;" % interaction)
-    with open(props, "w") as fh:
-        fh.write(text)
-    for name, x in (("particle1Positions", (2e-4, y0, 2.5e-5)),
-                    ("particle2Positions", (8e-4, 4.5e-4, 2.5e-5))):
-        path = os.path.join(directory, "constant", name)
-        with open(path) as fh:
-            head = fh.read().split("1\n(")[0]
-        with open(path, "w") as fh:
-            fh.write(head + "1\n(\n(%r %r %r)\n)\n" % x)
-    control = os.path.join(directory, "system", "controlDict")
-    set_entry(control, "deltaT", repr(dt))
-    set_entry(control, "endTime", repr(end))
-    set_entry(control, "writeInterval", str(round(end / dt)))
-    return directory
-
 
 def wall_hit_at_step(tmp_path, k, U, un, end, boundary=None):
     """Particle 1 moving at U, touching the wall after 25 radii of normal
@@ -299,16 +266,6 @@ def test_cloud_wall_met_after_a_deflection_several_cells_away(tmp_path):
 
 # --------------------------------------------------------- walls that move
 
-def sliding_walls(case, boundary):
-    """The box's walls patch given the carrier velocity ``boundary`` (the
-    body of its entry in 0.orig/U)."""
-    path = os.path.join(case, "0.orig", "U")
-    with open(path) as fh:
-        text = fh.read()
-    with open(path, "w") as fh:
-        fh.write(text.replace("type            noSlip;", boundary))
-
-
 SLIDING = {"bounce": ((0.1, -0.3), 0.3, 2e-3, 0.25), "capture": ((0.01, -0.01), 0.01, 3e-2, 0.02)}
 
 
@@ -335,17 +292,48 @@ def test_cloud_wall_that_slides_collides_in_its_frame(tmp_path, scene):
     assert np.linalg.norm(law["U"] + [V, 0, 0] - at_rest["U"]) > 0.01 * speed
 
 
-@pytest.mark.parametrize("what", ["turning", "depositing", "moving mesh"])
+@pytest.mark.parametrize("k", [0.1, 1, 10])
+def test_cloud_turntable_strikes_with_its_velocity_where_it_is_touched(tmp_path, k):
+    """The box's walls spin about its vertical axis (a turntable below, a
+    drum around): a particle falling on the floor 0.26 mm from the axis,
+    between face centres, leaves as the law gives in the frame of the
+    floor's surface where it touches it (its speed there 0.105 m/s, at 400
+    rad/s), and that from 0.1 to 10 radii per step, to 1e-9; with the
+    velocity of the face's centre instead it would leave 2.6 mm/s apart."""
+    omega, un = 400.0, 0.3
+    x0 = np.array([2.93e-4, 26 * R1, 4.61e-4])
+    end = 1.5e-3
+    case = turntable_case(str(tmp_path / "case"), x0, (0.0, -un), k * R1 / un, end, omega)
+    run_case(case)
+    Us, omegas, xs = spheres_of(readers.read_cloud(case, "%g" % end))
+    assert collisions_dat(case)["wallCollisions"] == 1
+    contact = [x0[0], 0.0, x0[2]]
+    V = spinning_wall_velocity(contact, omega)
+    law = cc.run_walls(pair_coeffs(), [cc.wall_hit(2 * R1, DOWN, tuple([0.0, -un, 0.0] - V))])[0]
+    speed = un + np.linalg.norm(V)
+    np.testing.assert_allclose(Us[0], law["U"] + V, rtol=0, atol=1e-9 * speed)
+    np.testing.assert_allclose(omegas[0], law["omega"], rtol=0, atol=1e-9 * speed / R1)
+    # The floor's face centre under the contact (cells of 50 um)
+    centre = [(math.floor(c / 5e-5) + 0.5) * 5e-5 for c in (x0[0], 0.0, x0[2])]
+    centre[1] = 0.0
+    Vc = spinning_wall_velocity(centre, omega)
+    at_centre = cc.run_walls(pair_coeffs(),
+                             [cc.wall_hit(2 * R1, DOWN, tuple([0.0, -un, 0.0] - Vc))])[0]
+    assert np.linalg.norm(at_centre["U"] + Vc - (law["U"] + V)) > 2e-3
+
+
+@pytest.mark.parametrize("what", ["not rigid", "depositing", "moving mesh"])
 def test_cloud_walls_it_cannot_follow_stop_at_the_start(tmp_path, what):
-    """A wall whose faces move at different velocities (a rotating wall),
-    a depositing wall that moves, and a mesh that moves stop the run
+    """A wall whose faces do not move as one body (a flow profile along
+    it), a depositing wall that moves, and a mesh that moves stop the run
     before any event, naming what and the way out (a moving mesh's
     tracking hung in OpenFOAM's mixerVesselAMI2D)."""
     walls = walls_with(deposition="on") if what == "depositing" else WALLS
     case = wall_case(str(tmp_path / "case"), (0.1, -0.3), 40 * R1, 1e-5, 2e-5, walls=walls)
-    if what == "turning":
-        sliding_walls(case, "type            rotatingWallVelocity;\n        origin          "
-                      "(0 0 0);\n        axis            (0 0 1);\n        omega           10;")
+    if what == "not rigid":
+        sliding_walls(case, "type            fixedProfile;\n        profile         table "
+                      "((0 (0 0 0)) (1e-3 (0.2 0 0)));\n        direction       (1 0 0);\n"
+                      "        origin          0;")
     elif what == "depositing":
         sliding_walls(case, "type            fixedValue;\n        value           uniform (0.2 0 0);")
     else:
@@ -361,9 +349,36 @@ def test_cloud_walls_it_cannot_follow_stop_at_the_start(tmp_path, what):
     solver = "icoUncoupledKinematicParcel%sFoam" % ("DyM" if what == "moving mesh" else "")
     log = " ".join(open(os.path.join(case, "log." + solver)).read().split())
     assert "FOAM FATAL ERROR" in log, log[-3000:]
-    expected = {"turning": "The wall of patch walls moves at velocities from",
-                "depositing": "(U on it) and deposits: a deposit is held where it touched",
+    expected = {"not rigid": "The wall of patch walls moves (U on it) at velocities along its "
+                             "faces that are not one rigid motion: they depart by up to",
+                "depositing": "rad/s; U on it) and deposits: a deposit is held where it "
+                              "touched",
                 "moving mesh": "moves: collisionModel cohesiveHardSphere takes its wall faces "
                                "where they start"}[what]
     assert expected in log, log[-3000:]
     assert "cumulative" not in log
+
+
+def test_cloud_spinning_wall_whose_images_would_not_follow_stops(tmp_path):
+    """A floor that spins about its normal in a box periodic along x: its
+    images across the cyclic patches would not move as it does, and the
+    run stops at the start naming the patch, its spin and the translation."""
+    gas = hdg.make_case(str(tmp_path / "gas"), n=2, phi=0.002, u_scale=0.01, seed=1,
+                        coeffs=pair_coeffs(), delta_t=1e-4, end_time=2e-4, write_interval=1,
+                        walls=True, cells=10)
+    set_entry(os.path.join(gas["directory"], "constant", "kinematicCloudProperties"),
+              "patchInteractionModel", "cohesiveHardSphere")
+    path = os.path.join(gas["directory"], "0", "U")
+    with open(path) as fh:
+        text = fh.read()
+    old = "bottom\n    {\n        type            noSlip;"
+    assert old in text
+    with open(path, "w") as fh:
+        fh.write(text.replace(old, "bottom\n    {\n        type            rotatingWallVelocity;\n"
+                              "        origin          (%r 0 0);\n        axis            (0 1 0);\n"
+                              "        omega           10;" % (gas["L"] / 2)))
+    with pytest.raises(RuntimeError) as err:
+        hdg.run_case(gas["directory"])
+    log = " ".join(str(err.value).split())
+    assert re.search(r"The wall of patch bottom spins at \(0 10[0-9.]* 0\) rad/s, and the mesh's "
+                     r"cyclic patches translate by \(\S+ 0 0\) m, not along its axis", log), log

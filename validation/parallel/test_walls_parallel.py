@@ -5,14 +5,16 @@ cloud/test_walls_cloud.py.
 """
 import copy
 import os
+import shutil
 
 import numpy as np
 
 from cohesivehs import materials, readers
 from cohesivehs.cases import gas as hdg
 
-from support.cloud import D, set_entry
-from support.walls import assert_deposit_run, collisions_dat, deposit_gas, walls_with
+from support.cloud import D, set_entry, spheres_of
+from support.walls import (R1, assert_deposit_run, collisions_dat, deposit_gas, turntable_case,
+                           walls_with)
 from test_decomposition import assert_books
 from test_parallel import assert_same_state, final_state
 
@@ -160,3 +162,23 @@ def test_cloud_walls_the_flow_crosses_are_at_rest(tmp_path):
         ends.append((collisions_dat(gas["directory"]), final_state(gas)))
     assert ends[0][0] == ends[1][0] and ends[0][0]["wallCollisions"] >= 6
     np.testing.assert_array_equal(ends[0][1], ends[1][1])
+
+
+def test_cloud_turntable_decomposed_as_serial(tmp_path):
+    """The spinning box's strike (cloud/test_walls_cloud.py) on 2 ranks,
+    its floor's faces split between them (2 1 1): the walls' rigid motion
+    fitted over both processors' faces, the particle leaves as serially,
+    to 1e-12 of the speeds."""
+    un = 0.3
+    x0 = (2.93e-4, 26 * R1, 4.61e-4)
+    ends = []
+    for ranks in (1, 2):
+        case = turntable_case(str(tmp_path / ("np%d" % ranks)), x0, (0.0, -un), R1 / un,
+                              1.5e-3, 400.0)
+        shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+        hdg.run_case(case, ranks=ranks, n=(2, 1, 1))
+        assert collisions_dat(case)["wallCollisions"] == 1
+        ends.append(spheres_of(readers.read_cloud(case, "0.0015")))
+    # U, omega and the position, each to 1e-12 of its scale
+    for serial, decomposed, scale in zip(*ends, (0.5, 0.5 / R1, 1e-3)):
+        np.testing.assert_allclose(decomposed, serial, rtol=0, atol=1e-12 * scale)

@@ -1,19 +1,22 @@
 """The wall law's helpers that tests of several tiers use (from
 test_walls.py): the walls' coefficients and their variants, the last
-counters of a case, and the deposit scene (deposit_gas) with its checks,
-run serially (cloud/test_walls_cloud.py) and decomposed
-(parallel/test_walls_parallel.py).
+counters of a case, the deposit scene (deposit_gas) with its checks, and
+the Fig. 4 box with one particle on a wall (wall_case; its walls moving,
+sliding_walls; spinning, turntable_case), run serially
+(cloud/test_walls_cloud.py) and decomposed (parallel/test_walls_parallel.py).
 """
 import copy
 import math
 import os
+import re
+import shutil
 
 import numpy as np
 
-from cohesivehs import materials, readers
+from cohesivehs import foamfile, materials, readers
 from cohesivehs.cases import gas as hdg
 
-from .cloud import D, set_entry
+from .cloud import D, TUTORIAL, set_entry
 
 
 WALLS = materials.WALL_COEFFS
@@ -112,3 +115,85 @@ def assert_deposit_run(gas, end):
     assert dat["topWallCollisions"] == 0
     in_flight = (cloud["rho"] * math.pi * cloud["d"] ** 3 / 6).sum()
     assert abs(in_flight + dat["bottomDepositedMass"] - 3 * m) <= 1e-12 * 3 * m
+
+
+# ------------------------------------- the Fig. 4 box with one particle on a wall
+
+R1 = 7.5e-6           # particle 1 of the Fig. 4 box, 15 um
+
+
+def wall_case(directory, U, y0, dt, end, walls=WALLS, interaction="cohesiveHardSphere"):
+    """The Fig. 4 box with particle 1 at (200, y0) um moving at U towards
+    the bottom wall, particle 2 at rest far away, the walls law on."""
+    shutil.copytree(os.path.join(TUTORIAL, "classic"), directory)
+    props = os.path.join(directory, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    text = text.replace("U0              (0.07 0 0);", "U0              (%r %r 0);" % U)
+    text = text.replace("U0              (-0.035 0 0);", "U0              (0 0 0);")
+    text = text.replace("cohesion             none;",
+                        "cohesion             none;\n        walls\n        {\n"
+                        + foamfile.foam_dict(walls, "            ") + "\n        }")
+    text = text.replace("patchInteractionModel standardWallInteraction;",
+                        "patchInteractionModel %s;" % interaction)
+    with open(props, "w") as fh:
+        fh.write(text)
+    for name, x in (("particle1Positions", (2e-4, y0, 2.5e-5)),
+                    ("particle2Positions", (8e-4, 4.5e-4, 2.5e-5))):
+        path = os.path.join(directory, "constant", name)
+        with open(path) as fh:
+            head = fh.read().split("1\n(")[0]
+        with open(path, "w") as fh:
+            fh.write(head + "1\n(\n(%r %r %r)\n)\n" % x)
+    control = os.path.join(directory, "system", "controlDict")
+    set_entry(control, "deltaT", repr(dt))
+    set_entry(control, "endTime", repr(end))
+    set_entry(control, "writeInterval", str(round(end / dt)))
+    return directory
+
+
+def sliding_walls(case, boundary):
+    """The box's walls patch given the carrier velocity ``boundary`` (the
+    body of its entry in 0.orig/U)."""
+    path = os.path.join(case, "0.orig", "U")
+    with open(path) as fh:
+        text = fh.read()
+    with open(path, "w") as fh:
+        fh.write(text.replace("type            noSlip;", boundary))
+
+
+def turntable_case(directory, x, U, dt, end, omega):
+    """The box made 3-D (0.6 mm deep, 12 cells, walls all round), its walls
+    spinning at omega about the vertical axis through its centre
+    (rotatingWallVelocity), particle 1 at x moving at U (in x-y)."""
+    case = wall_case(directory, U, x[1], dt, end)
+    mesh = os.path.join(case, "system", "blockMeshDict")
+    with open(mesh) as fh:
+        text = fh.read()
+    for old, new in (("5e-5)", "6e-4)"), ("(20 12 1)", "(20 12 12)"),
+                     ("type empty;", "type wall;"), ("frontAndBack", "lids")):
+        assert old in text
+        text = text.replace(old, new)
+    with open(mesh, "w") as fh:
+        fh.write(text)
+    sliding_walls(case, SPINNING % omega)
+    path = os.path.join(case, "0.orig", "U")
+    with open(path) as fh:
+        text = fh.read()
+    with open(path, "w") as fh:
+        fh.write(re.sub(r"frontAndBack\s*\{[^}]*\}", "lids\n    {\n        " +
+                        (SPINNING % omega).replace("\n", "\n    ") + "\n    }", text))
+    with open(os.path.join(case, "constant", "particle1Positions")) as fh:
+        head = fh.read().split("1\n(")[0]
+    with open(os.path.join(case, "constant", "particle1Positions"), "w") as fh:
+        fh.write(head + "1\n(\n(%r %r %r)\n)\n" % tuple(float(c) for c in x))
+    return case
+
+
+SPINNING = ("type            rotatingWallVelocity;\n        origin          (5e-4 0 3e-4);\n"
+            "        axis            (0 1 0);\n        omega           %r;")
+
+
+def spinning_wall_velocity(x, omega):
+    """rotatingWallVelocity's surface velocity at x: -omega (x - origin) x axis."""
+    return -omega * np.cross(np.asarray(x) - [5e-4, 0.0, 3e-4], [0.0, 1.0, 0.0])

@@ -458,11 +458,13 @@ def decompose(directory, ranks, method="simple", n=None, cell_ranks=None):
         fh.write(FOOTER)
     run_application(directory, ["decomposePar", "-force"], "decomposePar")
     # decomposePar writes the processors' clouds as barycentric coordinates
-    # but copies the cloudProperties that announced global positions
+    # but copies the cloudProperties that announced global positions (a
+    # case whose cloud is all injected has none)
     for proc in range(ranks):
         props = os.path.join(directory, "processor%d" % proc, "0", "uniform",
                              "lagrangian", "kinematicCloud", "cloudProperties")
-        set_entries(props, {"geometry": "coordinates"})
+        if os.path.exists(props):
+            set_entries(props, {"geometry": "coordinates"})
 
 
 def run_case(directory, solver="icoUncoupledKinematicParcelFoam", timeout=600, ranks=1,

@@ -156,9 +156,13 @@ void Foam::stepCollisions::collideWall(const event& ev)
         // The law in the frame of the wall's surface, which slides along
         // its plane (a smooth wall reflects alike in every such frame)
         const cohesiveHardSphereWallLaw& law = wallLaws_[wf.law];
-        const vector Uw(source_.wallVelocity(ev.wall));
         sphere p(spheres_[a]);
         p.x = positionAt(a, t);
+        // The wall's surface where the sphere touches its plane
+        const vector Uw
+        (
+            source_.wallVelocity(ev.wall, p.x - ((p.x - wf.centre) & n)*n)
+        );
         p.U -= Uw;
         cohesiveHardSphereWallLaw::outcome result
         (

@@ -114,10 +114,10 @@ public:
             //- All wall faces
             virtual const List<wallFace>& walls() const = 0;
 
-            //- Velocity of wall face w's surface, along its plane (a wall
-            //  that slides in place: a belt, a lid); at rest unless the
-            //  source says otherwise
-            virtual vector wallVelocity(const label w) const
+            //- Velocity of wall face w's surface at point x on it, along
+            //  its plane (a wall that moves in place: a belt, a lid, a
+            //  drum); at rest unless the source says otherwise
+            virtual vector wallVelocity(const label w, const point& x) const
             {
                 return Zero;
             }

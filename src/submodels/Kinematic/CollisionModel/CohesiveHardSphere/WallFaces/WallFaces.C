@@ -10,9 +10,25 @@ License
 #include "meshWallFaces.H"
 #include "PstreamBuffers.H"
 #include "clearWithRoom.H"
-#include "fixedValueFvPatchFields.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::boolList Foam::WallFaces<CloudType>::lawPatches
+(
+    const polyMesh& mesh,
+    const labelList& patchLaw
+)
+{
+    // The patches every processor has (its processor patches come after)
+    boolList tracked(mesh.boundaryMesh().nNonProcessor());
+    forAll(tracked, patchi)
+    {
+        tracked[patchi] = patchLaw[patchi] >= 0;
+    }
+    return tracked;
+}
+
 
 template<class CloudType>
 void Foam::WallFaces<CloudType>::collectMeshWalls()
@@ -107,7 +123,7 @@ Foam::WallFaces<CloudType>::WallFaces
     cellWalls_(Pstream::nProcs()),
     cellPlanes_(Pstream::nProcs()),
     near_(),
-    patchVelocity_(mesh.boundaryMesh().size(), Zero)
+    motion_(mesh, lawPatches(mesh, patchLaw))
 {
     collectMeshWalls();
 }
@@ -262,77 +278,20 @@ void Foam::WallFaces<CloudType>::updateVelocities
             << exit(FatalError);
     }
 
-    // The bounds of each patch's face velocities along the face, and their
-    // largest magnitude, over all processors (over the patches every
-    // processor has: its processor patches come after them). A wall moves
-    // only where the flow's condition on it is a fixed value (noSlip,
-    // movingWallVelocity, fixedValue): elsewhere (zeroGradient, inletOutlet
-    // on a wall the flow crosses) its U is the fluid's, and it is at rest
-    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
-    const label nPatches = patches.nNonProcessor();
-    List<vector> lower(nPatches, vector::uniform(VGREAT));
-    List<vector> upper(nPatches, vector::uniform(-VGREAT));
-    scalarList scale(nPatches, scalar(0));
-    forAll(lower, patchi)
-    {
-        const fvPatchVectorField& Up = U.boundaryField()[patchi];
-        if (patchLaw_[patchi] < 0 || !isA<fixedValueFvPatchVectorField>(Up))
-        {
-            continue;
-        }
-        const vectorField nf(patches[patchi].faceNormals());
-        forAll(Up, facei)
-        {
-            const vector Ut(Up[facei] - (Up[facei] & nf[facei])*nf[facei]);
-            lower[patchi] = min(lower[patchi], Ut);
-            upper[patchi] = max(upper[patchi], Ut);
-            scale[patchi] = max(scale[patchi], mag(Up[facei]));
-        }
-    }
-    Pstream::listCombineGather(lower, minEqOp<vector>());
-    Pstream::listCombineScatter(lower);
-    Pstream::listCombineGather(upper, maxEqOp<vector>());
-    Pstream::listCombineScatter(upper);
-    Pstream::listCombineGather(scale, maxEqOp<scalar>());
-    Pstream::listCombineScatter(scale);
+    motion_.update(U);
 
-    forAll(lower, patchi)
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    for (const label patchi : depositingPatches)
     {
-        // A patch without a law, or without a face on any processor
-        if (patchLaw_[patchi] < 0 || lower[patchi].x() > upper[patchi].x())
-        {
-            continue;
-        }
-        const vector& lo = lower[patchi];
-        const vector& hi = upper[patchi];
-        // Round-off of the faces' normals on the flow through a wall aside
-        if (mag(hi - lo) > 1e-9*scale[patchi])
+        if (motion_.moves(patchi))
         {
             FatalErrorInFunction
                 << "The wall of patch " << patches[patchi].name()
-                << " moves at velocities from " << lo << " to " << hi
-                << " m/s along its faces (" << U.name() << " on it): the"
-                << " wall law of collisionModel cohesiveHardSphere takes a"
-                << " wall that slides in place at one velocity (a belt, a"
-                << " lid), not one that turns" << nl << exit(FatalError);
-        }
-        patchVelocity_[patchi] = 0.5*(lo + hi);
-        if (mag(patchVelocity_[patchi]) <= 1e-9*scale[patchi])
-        {
-            patchVelocity_[patchi] = Zero;
-        }
-        if
-        (
-            patchVelocity_[patchi] != vector::zero
-         && depositingPatches.found(patchi)
-        )
-        {
-            FatalErrorInFunction
-                << "The wall of patch " << patches[patchi].name()
-                << " moves at " << patchVelocity_[patchi] << " m/s ("
-                << U.name() << " on it) and deposits: a deposit is held"
-                << " where it touched, and would not move with the wall."
-                << " Set deposition off for it (walls { patches { "
+                << " moves (" << motion_.velocity(patchi) << " m/s, spinning"
+                << " at " << motion_.spin(patchi) << " rad/s; " << U.name()
+                << " on it) and deposits: a deposit is held where it"
+                << " touched, and would not move with the wall. Set"
+                << " deposition off for it (walls { patches { "
                 << patches[patchi].name() << " { deposition off; } } })"
                 << nl << exit(FatalError);
         }

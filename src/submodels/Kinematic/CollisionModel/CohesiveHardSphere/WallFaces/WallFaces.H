@@ -18,18 +18,12 @@ Description
     A decomposed run gathers every processor's faces on the master, where
     the step's events are run.
 
-    A wall with a law may slide along its plane, as a belt or a lid does on
-    a static mesh: its surface's velocity is the carrier's velocity on the
-    patch where the flow's condition there is a fixed value (noSlip,
-    movingWallVelocity, fixedValue: the fluid's no-slip value, as OpenFOAM's
-    PairCollision takes it), along each face's plane (a normal part is the
-    fluid's, through a wall that stays in place), taken at every step; a
-    wall under any other condition (zeroGradient, inletOutlet: the flow
-    crosses it) is at rest. It must be one velocity over the patch (a wall
-    that translates), to 1e-9 of the patch's largest velocity; a patch
-    whose faces move at different velocities (a rotating wall), and a
-    depositing patch that moves, stop the run, as does a mesh that moves:
-    the faces are taken where they start.
+    A wall with a law may move in place, as a belt, a lid, a turntable or a
+    rotating drum does on a static mesh: its surface's velocity at the
+    contact point is its patch's rigid motion (rigidWallMotion, from the
+    carrier's U on it where that is a fixed value), along the face's plane,
+    taken at every step; a depositing patch that moves stops the run, as
+    does a mesh that moves: the faces are taken where they start.
 
 SourceFiles
     WallFaces.C
@@ -47,6 +41,7 @@ See also
 #include "stepSpheres.H"
 #include "InteractionLists.H"
 #include "volFields.H"
+#include "rigidWallMotion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,9 +86,9 @@ class WallFaces
         //- The spheres near a wall, asked for once a step
         mutable DynamicList<label> near_;
 
-        //- Velocity of each patch's wall surface (zero for a patch without
-        //  a law), the same on every processor
-        List<vector> patchVelocity_;
+        //- Each patch's motion (at rest for a patch without a law), the
+        //  same on every processor
+        rigidWallMotion motion_;
 
 
     // Private Member Functions
@@ -106,6 +101,13 @@ class WallFaces
         (
             const List<stepCollisions::wallFace>& walls,
             const labelListList& cellWalls
+        );
+
+        //- The patches with a law, of those every processor has
+        static boolList lawPatches
+        (
+            const polyMesh& mesh,
+            const labelList& patchLaw
         );
 
         const labelList& cellWallsOf(const label i) const
@@ -152,9 +154,9 @@ public:
             labelListList& cellWalls
         );
 
-        //- At a step's start, every processor: the velocity of each wall
-        //  patch with a law from the carrier's U on it (one over the patch,
-        //  or stop); a moving mesh, or a depositing patch that moves, stops
+        //- At a step's start, every processor: the motion of each wall
+        //  patch with a law from the carrier's U on it (a rigid motion, or
+        //  stop); a moving mesh, or a depositing patch that moves, stops
         void updateVelocities
         (
             const volVectorField& U,
@@ -184,11 +186,10 @@ public:
             return walls_;
         }
 
-        virtual vector wallVelocity(const label w) const
+        virtual vector wallVelocity(const label w, const point& x) const
         {
             const stepCollisions::wallFace& f = walls_[w];
-            const vector& Up = patchVelocity_[f.patch];
-            return Up - (Up & f.normal)*f.normal;
+            return motion_.velocity(f.patch, x, f.normal);
         }
 };
 
