@@ -185,6 +185,8 @@ def draw_law_coeffs(rng, law):
         c["Dc"] = within(rng, DC)
     if law == "hamakerContact" and rng.random() < 0.5:
         c["Ct"] = within(rng, CT)
+    if law in TABULATED and rng.random() < 0.5:
+        c["attractionTail"] = pick(rng, SWITCHES)
     return c
 
 
@@ -731,8 +733,10 @@ DC_RANGE = scalar(*DC, required=False)
 LAW_SPECS = {
     "hamakerContact": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5),
                        "Dc": DC_RANGE, "Ct": scalar(*CT, required=False)},
-    "hertzDMT": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE},
-    "hertzJKR": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE},
+    "hertzDMT": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE,
+                 "attractionTail": ("switch", False)},
+    "hertzJKR": {"A": A_RANGE, "E": E_RANGE, "nu": scalar(-1, False, 0.5), "Dc": DC_RANGE,
+                 "attractionTail": ("switch", False)},
     "constantImpulse": {"Jnc": scalar(*JNC)},
 }
 TYPOS = ("ee", "F", "Ctt", "roughnes", "tangentialcriterion", "cohesionModel", "agglomerate",
@@ -829,7 +833,7 @@ def at(doc, path):
 KEYWORDS = ("e", "f", "tangentialCriterion", "agglomerateInertia", "agglomeration", "cohesion",
             "hamakerContactCoeffs", "hertzDMTCoeffs", "constantImpulseCoeffs", "A", "E", "nu",
             "Dc", "Ct", "Jnc", "walls", "deposition", "roughness", "seed", "constantProperties",
-            "youngsModulus", "poissonsRatio")
+            "youngsModulus", "poissonsRatio", "attractionTail")
 
 
 def pick_site(rng, candidates, prefer):

@@ -97,6 +97,7 @@ Foam::tabulatedContact::tabulatedContact
     Dc_(0),
     e_(0),
     alpha_(0),
+    attractionTail_(false),
     noLoss_(false),
     vCrit_(0),
     dq_(0),
@@ -109,13 +110,16 @@ Foam::tabulatedContact::tabulatedContact
     using namespace coeffReaders;
     const dictionary& dict = coeffDict();
 
-    checkKeys(dict, {"A", "E", "nu", "Dc"});
+    checkKeys(dict, {"A", "E", "nu", "Dc", "attractionTail"});
 
     A_ = getScalar(dict, "A", hamakerRange());
     const scalar E = getScalar(dict, "E", youngsModulusRange());
     const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
     EEff_ = contactModulus(E, nu, particleMaterial);
     Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
+    attractionTail_ =
+        dict.found("attractionTail", keyType::LITERAL)
+     && getSwitch(dict, "attractionTail");
 
     // No finite damping gives e = 0
     e_ = getScalar(coeffs, "e", range{0, false, 1, true, false});
@@ -177,8 +181,9 @@ void Foam::tabulatedContact::report
     if (!noLoss_)
     {
         msg << ", critical normal approach speed "
-            << vCrit_*speedUnit(mEff, rEff) << " m/s (m* = " << mEff
-            << " kg)";
+            << criticalSpeed(mEff, rEff) << " m/s (m* = " << mEff
+            << " kg" << (attractionTail_ ? ", with the attraction tail" : "")
+            << ")";
     }
 
     const bool outside = outsideTaborRange(mu, msg);
@@ -199,6 +204,54 @@ void Foam::tabulatedContact::report
     }
 }
 
+
+
+Foam::scalar Foam::tabulatedContact::departureSpeed
+(
+    const scalar mEff,
+    const scalar rEff,
+    const scalar u
+) const
+{
+    // The tail's well: its depth over m*, 2 W/m* [m^2/s^2]
+    const scalar well =
+        attractionTail_ ? 2*A_*rEff/(6*Dc_)/mEff : scalar(0);
+    const scalar uc = well > 0 ? std::sqrt(sqr(u) + well) : u;
+    const scalar v = uc/speedUnit(mEff, rEff);
+    if (v <= vCrit_)
+    {
+        return 0;
+    }
+    const scalar away = sqr(eEffInterpolated(v)*uc) - well;
+    return away > 0 ? std::sqrt(away) : scalar(0);
+}
+
+
+Foam::scalar Foam::tabulatedContact::criticalSpeed
+(
+    const scalar mEff,
+    const scalar rEff
+) const
+{
+    const scalar uCrit = vCrit_*speedUnit(mEff, rEff);
+    if (!attractionTail_)
+    {
+        return uCrit;
+    }
+    // Sticking ends at one speed, above the contact's own critical speed
+    scalar lo = 0, hi = uCrit;
+    while (departureSpeed(mEff, rEff, hi) == 0)
+    {
+        lo = hi;
+        hi *= 2;
+    }
+    while (hi - lo > 1e-12*hi)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (departureSpeed(mEff, rEff, mid) == 0 ? lo : hi) = mid;
+    }
+    return hi;
+}
 
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
@@ -325,6 +378,14 @@ Foam::cohesionModel::impulse Foam::tabulatedContact::Jnc
     if (noLoss_)
     {
         return impulse{0, 0};
+    }
+
+    if (attractionTail_)
+    {
+        const scalar away = departureSpeed(mEff, rEff, nG0);
+        // Sticks (Jn = 0, and Eq. 20 holds by m* n.G0), or departs at the
+        // speed away from the well
+        return impulse{mEff*(away > 0 ? e_*nG0 - away : (1 + e_)*nG0), 0};
     }
 
     const scalar v = nG0/speedUnit(mEff, rEff);

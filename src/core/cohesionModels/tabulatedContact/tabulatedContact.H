@@ -30,6 +30,13 @@ Description
       that the law's departure normal speed e u - Jn,c/m* is e_eff u;
     - v <= vc, it sticks: Jn,c = m* (1 + e) u, which cancels Jn,a and
       passes Eq. 20 by m* u.
+    With attractionTail on, the pair also attracts outside contact, by the
+    Hamaker force A r* / (6 D^2) of Eq. 28 for separations D > Dc (equal to
+    the adhesion 2 pi w r* at contact, w = A/(12 pi Dc^2)): a conservative
+    well of depth W = A r* / (6 Dc), which speeds the approach to
+    u_c = sqrt(u^2 + 2 W/m*) at contact and slows the departure from
+    e_eff(u_c) u_c at contact to sqrt((e_eff u_c)^2 - 2 W/m*) away, or
+    holds it where that is not positive.
     tc = 0: the impulse is not a force over a time. Each pair type
     (effective radius) logs its Tabor parameter when it first collides,
     with a warning outside the law's range of it.
@@ -96,6 +103,9 @@ private:
         //- Tsuji's damping coefficient whose dry restitution is e [-]
         scalar alpha_;
 
+        //- The Hamaker attraction outside contact (off: none)
+        bool attractionTail_;
+
         //- Every pair departs at e times its approach (A = 0, or a law
         //  without hysteresis at e = 1)
         bool noLoss_;
@@ -131,6 +141,18 @@ private:
         //- Log the Tabor parameter of a new pair type, once
         void report(const scalar mEff, const scalar rEff) const;
 
+        //- The normal departure speed of a pair approaching at u (0 where
+        //  it sticks) [m/s]
+        scalar departureSpeed
+        (
+            const scalar mEff,
+            const scalar rEff,
+            const scalar u
+        ) const;
+
+        //- The largest normal approach speed at which a pair sticks [m/s]
+        scalar criticalSpeed(const scalar mEff, const scalar rEff) const;
+
 
 protected:
 
@@ -161,7 +183,8 @@ public:
 
     // Constructors
 
-        //- Read A, E, nu, Dc of <type>Coeffs and e of coeffs
+        //- Read A, E, nu, Dc, attractionTail of <type>Coeffs and e of
+        //  coeffs
         tabulatedContact
         (
             const dictionary& coeffs,
@@ -193,6 +216,12 @@ public:
         scalar Dc() const
         {
             return Dc_;
+        }
+
+        //- Whether the pair attracts outside contact
+        bool attractionTail() const
+        {
+            return attractionTail_;
         }
 
         //- The model's normal restitution
