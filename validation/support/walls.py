@@ -197,3 +197,70 @@ SPINNING = ("type            rotatingWallVelocity;\n        origin          (5e-
 def spinning_wall_velocity(x, omega):
     """rotatingWallVelocity's surface velocity at x: -omega (x - origin) x axis."""
     return -omega * np.cross(np.asarray(x) - [5e-4, 0.0, 3e-4], [0.0, 1.0, 0.0])
+
+
+# The tracking's books (cloud/test_tracking_books.py)
+
+def books_case(tmp_path, name, books=None):
+    """Particle 1 moving along x at 0.3 m/s from x = 0.2 mm, across the
+    middle of the box; particle 2 at rest at x = 0.8 mm, injected at 1 ms."""
+    case = wall_case(str(tmp_path / name), (0.3, 0.0), 3e-4, 1e-4, 4e-3)
+    props = os.path.join(case, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    head, tail = text.split("particle2", 1)
+    tail = tail.replace("SOI             0;", "SOI             1e-3;", 1)
+    text = head + "particle2" + tail
+    if books is not None:
+        text = text.replace("cohesion             none;",
+                            "cohesion             none;\n        trackingBooks        %s;" % books)
+    with open(props, "w") as fh:
+        fh.write(text)
+    return case
+
+
+def collector(case):
+    """A particleCollector on the plane x = 0.65 mm across the box, removing
+    what crosses it."""
+    props = os.path.join(case, "constant", "kinematicCloudProperties")
+    with open(props) as fh:
+        text = fh.read()
+    body = """cloudFunctions
+{
+    collector
+    {
+        type            particleCollector;
+        mode            polygon;
+        polygons        (((6.5e-4 0 0) (6.5e-4 6e-4 0) (6.5e-4 6e-4 5e-5) (6.5e-4 0 5e-5)));
+        normal          (1 0 0);
+        negateParcelsOppositeNormal no;
+        removeCollected yes;
+        surfaceFormat   vtk;
+        resetOnWrite    no;
+        log             yes;
+    }
+}
+"""
+    text = re.sub(r"cloudFunctions\s*\{\s*\}", body, text)
+    assert "particleCollector" in text
+    with open(props, "w") as fh:
+        fh.write(text)
+
+
+def outlet(case):
+    """The box's right wall (x = 1 mm) an outlet patch."""
+    mesh = os.path.join(case, "system", "blockMeshDict")
+    with open(mesh) as fh:
+        text = fh.read()
+    text = text.replace("            (2 6 5 1)\n", "")
+    text = text.replace("    frontAndBack\n", "    outlet\n    {\n        type patch;\n        faces ((2 6 5 1));"
+                        "\n    }\n    frontAndBack\n")
+    with open(mesh, "w") as fh:
+        fh.write(text)
+    path = os.path.join(case, "0.orig", "U")
+    with open(path) as fh:
+        text = fh.read()
+    text = text.replace("boundaryField\n{", "boundaryField\n{\n    outlet\n    {\n"
+                        "        type            zeroGradient;\n    }")
+    with open(path, "w") as fh:
+        fh.write(text)

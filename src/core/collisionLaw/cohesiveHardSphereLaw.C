@@ -56,14 +56,15 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
     cohesion_(cohesionModel::New(coeffs))
 {
     // Every law's Coeffs may stand by, only the selected one's is read;
-    // walls is the wall law's (cohesiveHardSphereWallLaw), initialOverlaps
-    // and onInvalidScene the cloud's (CohesiveHardSphere), the last three
-    // the collisions.dat writer's (functionObjects::writeFile)
+    // walls is the wall law's (cohesiveHardSphereWallLaw), initialOverlaps,
+    // onInvalidScene and trackingBooks the cloud's (CohesiveHardSphere),
+    // the last three the collisions.dat writer's (functionObjects::writeFile)
     wordList allowed
     ({
         "e", "f", "tangentialCriterion", "agglomerateInertia",
         "agglomeration", "cohesion", "walls", "initialOverlaps",
-        "onInvalidScene", "writePrecision", "writeToFile", "useUserTime"
+        "onInvalidScene", "trackingBooks", "writePrecision", "writeToFile",
+        "useUserTime"
     });
     for (const word& law : cohesionModel::lawNames())
     {

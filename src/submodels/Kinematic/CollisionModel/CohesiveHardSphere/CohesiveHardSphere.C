@@ -217,6 +217,7 @@ void Foam::CohesiveHardSphere<CloudType>::gatherPhase(const scalar dt)
         debug > 1
     );
     books_.begin(nParcels, returnReduce(spheres_.mass, sumOp<scalar>()));
+    trackingBooks_.check(nParcels, gather_.keysBefore());
     scene_.begin(nParcels, dt);
 }
 
@@ -306,6 +307,7 @@ void Foam::CohesiveHardSphere<CloudType>::countersPhase
         counts.depositedMass,
         gather_.keysBefore()
     );
+    trackingBooks_.record();
 
     counters_.add(counts, deposits_);
     if (this->writeTime())
@@ -360,6 +362,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     outcomes_(Pstream::nProcs()),
     deposits_(*this, owner),
     books_(owner),
+    trackingBooks_(owner, handOff_, this->coeffDict()),
     counters_(*this, owner, wallLaws_),
     scene_(owner, law_, this->coeffDict())
 {

@@ -134,6 +134,7 @@ See also
 #include "ReferralRange.H"
 #include "Deposits.H"
 #include "StepBooks.H"
+#include "TrackingBooks.H"
 #include "CollisionCounters.H"
 #include "SceneReport.H"
 
@@ -211,6 +212,9 @@ private:
 
         //- The step's parcel and mass books
         StepBooks<CloudType> books_;
+
+        //- The parcel books of the tracking between steps
+        TrackingBooks<CloudType> trackingBooks_;
 
         //- The cumulative counters
         CollisionCounters<CloudType> counters_;

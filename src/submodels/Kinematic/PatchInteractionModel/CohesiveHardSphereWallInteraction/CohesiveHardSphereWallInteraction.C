@@ -37,7 +37,8 @@ CohesiveHardSphereWallInteraction
     keys_(pim.keys_),
     fractions_(pim.fractions_),
     points_(pim.points_),
-    normals_(pim.normals_)
+    normals_(pim.normals_),
+    escaped_(pim.escaped_)
 {}
 
 
@@ -59,6 +60,7 @@ bool Foam::CohesiveHardSphereWallInteraction<CloudType>::correct
         {
             return false;
         }
+        escaped_.append(labelPair(p.origProc(), p.origId()));
         keepParticle = false;
         return true;
     }

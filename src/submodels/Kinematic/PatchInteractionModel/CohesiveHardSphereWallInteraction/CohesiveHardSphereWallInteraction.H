@@ -25,8 +25,9 @@ Description
     finds where its surface met the wall and lets the wall law decide the
     outcome, as for a particle that touched the wall with its surface only.
 
-    A particle that reaches a patch that is not a wall escapes; cyclic,
-    empty, symmetry and wedge patches are the tracking's own.
+    A particle that reaches a patch that is not a wall escapes, and its key
+    is kept for the tracking's books (TrackingBooks); cyclic, empty,
+    symmetry and wedge patches are the tracking's own.
 
 Usage
     In constant/kinematicCloudProperties, subModels (no coefficients of its
@@ -75,6 +76,10 @@ class CohesiveHardSphereWallInteraction
         DynamicList<scalar> fractions_;
         DynamicList<point> points_;
         DynamicList<vector> normals_;
+
+        //- The keys of the particles that escaped through a patch since
+        //  the last clearEscaped, on this processor
+        DynamicList<labelPair> escaped_;
 
 
 public:
@@ -145,6 +150,17 @@ public:
 
         //- Forget the hits (once the collision model has taken them)
         void clearHits();
+
+        const DynamicList<labelPair>& escaped() const
+        {
+            return escaped_;
+        }
+
+        //- Forget the escapes (once the tracking's books have them)
+        void clearEscaped()
+        {
+            escaped_.clear();
+        }
 };
 
 
