@@ -1,20 +1,18 @@
 """The tracking's books (cloud/test_tracking_books.py) decomposed in two
 slabs across x (2 1 1): particle 1 crosses from processor 0 to 1 before
 it escapes or is removed."""
-import os
 import re
-import shutil
 
 import pytest
 
 from cohesivehs import readers
 from cohesivehs.cases import gas as hdg
 
-from support.walls import books_case, collector, outlet
+from support.walls import books_case, collector, outlet, restore0
 
 
 def run_decomposed(case):
-    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    restore0(case)
     hdg.run_case(case, ranks=2, n=(2, 1, 1))
 
 

@@ -5,7 +5,6 @@ cloud/test_walls_cloud.py.
 """
 import copy
 import os
-import shutil
 
 import numpy as np
 
@@ -13,8 +12,8 @@ from cohesivehs import materials, readers
 from cohesivehs.cases import gas as hdg
 
 from support.cloud import D, set_entry, spheres_of
-from support.walls import (R1, assert_deposit_run, collisions_dat, deposit_gas, turntable_case,
-                           walls_with)
+from support.walls import (R1, assert_deposit_run, collisions_dat, deposit_gas, restore0,
+                           turntable_case, walls_with)
 from test_decomposition import assert_books
 from test_parallel import assert_same_state, final_state
 
@@ -175,7 +174,7 @@ def test_cloud_turntable_decomposed_as_serial(tmp_path):
     for ranks in (1, 2):
         case = turntable_case(str(tmp_path / ("np%d" % ranks)), x0, (0.0, -un), R1 / un,
                               1.5e-3, 400.0)
-        shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+        restore0(case)
         hdg.run_case(case, ranks=ranks, n=(2, 1, 1))
         assert collisions_dat(case)["wallCollisions"] == 1
         ends.append(spheres_of(readers.read_cloud(case, "0.0015")))

@@ -10,6 +10,7 @@ import math
 import os
 import re
 import shutil
+import subprocess
 
 import numpy as np
 
@@ -264,3 +265,11 @@ def outlet(case):
                         "        type            zeroGradient;\n    }")
     with open(path, "w") as fh:
         fh.write(text)
+
+
+def restore0(case):
+    """The case cleaned (./Allclean: a tutorial copied after it ran has its
+    results) and its 0/ restored from 0.orig, as its Allrun does, for a run
+    by hand (cases.gas.run_case, decomposed)."""
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
