@@ -27,6 +27,7 @@ Description
 #include "PairHertzDMT.H"
 #include "RandomNonOverlappingInjection.H"
 #include "ContactCounter.H"
+#include "AgglomerateSizes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -47,5 +48,7 @@ makeInjectionModelType
 );
 
 makeCloudFunctionObjectType(ContactCounter, basicKinematicCollidingCloud);
+
+makeCloudFunctionObjectType(AgglomerateSizes, basicKinematicCollidingCloud);
 
 // ************************************************************************* //
