@@ -12,8 +12,10 @@ time; they are joined in time order, a later start replacing what an earlier
 folder has after it. Draws the cumulative number of particle-particle
 collisions (solid) and of those that formed agglomerates (dashed) against
 time, and below them the agglomerating fraction agglomerations/collisions
-(Kosinski & Hoffmann 2010 find about 25%, drawn dotted). Prints the final
-numbers.
+(Kosinski & Hoffmann 2010 find about 25%, drawn dotted). Where the run has
+the agglomerateSizes cloud function (as the channel tutorial does), draws
+beside them the share of the primaries in singlets, doublets, triplets and
+clusters of 4 or more at every write. Prints the final numbers.
 
     python3 scripts/plotCollisions.py [CASE] [-o collisions.png]
 
@@ -26,7 +28,7 @@ import os
 import sys
 
 from cohesivehs.paths import tutorial
-from cohesivehs.readers import CollisionsError, read_collisions
+from cohesivehs.readers import CollisionsError, read_agglomerate_shares, read_collisions
 
 DEFAULT_CASE = os.path.join(tutorial("channelAgglomeration"), "particles")
 PAPER_FRACTION = 0.25
@@ -46,15 +48,35 @@ def summary(c):
     ]
 
 
-def draw(c, output, title=None):
-    """Fig. 7 from a read_collisions result, saved to ``output``."""
+def draw(c, output, title=None, shares=None):
+    """Fig. 7 from a read_collisions result, saved to ``output``; beside it,
+    with a read_agglomerate_shares result, the primaries' shares by cluster
+    size at the writes."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     t = c["time"]
-    fig, (ax, bx) = plt.subplots(2, 1, sharex=True, figsize=(7, 6.5),
-                                 gridspec_kw={"height_ratios": (2, 1)})
+    if shares is None:
+        fig, (ax, bx) = plt.subplots(2, 1, sharex=True, figsize=(7, 6.5),
+                                     gridspec_kw={"height_ratios": (2, 1)})
+    else:
+        fig = plt.figure(figsize=(12, 6.5))
+        grid = fig.add_gridspec(2, 2, height_ratios=(2, 1))
+        ax = fig.add_subplot(grid[0, 0])
+        bx = fig.add_subplot(grid[1, 0], sharex=ax)
+        plt.setp(ax.get_xticklabels(), visible=False)
+        sx = fig.add_subplot(grid[:, 1], sharex=ax)
+        sx.set_xlabel("t [s]")
+        ts = shares["Time"]
+        for k, (name, label) in enumerate((("share1", "singlets"), ("share2", "doublets"),
+                                          ("share3", "triplets"), ("share4plus", "4 or more"))):
+            sx.plot(ts, shares[name], "o-", color="C%d" % k, ms=3, label=label)
+        sx.set_ylim(0, 1.05)
+        sx.set_ylabel("share of the primaries")
+        sx.set_title("Agglomerate sizes (agglomerateSizes)")
+        sx.legend(loc="center right")
+        sx.grid(alpha=0.3)
     ax.plot(t, c["collisions"], "k-", label="particle-particle collisions")
     ax.plot(t, c["agglomerations"], "k--", label="collisions that formed agglomerates")
     ax.set_ylabel("cumulative number")
@@ -94,7 +116,14 @@ def main(argv=None):
         print("plotCollisions.py: error: %s" % err, file=sys.stderr)
         return 1
     print("\n".join(summary(c)))
-    draw(c, a.output, a.title)
+    shares = read_agglomerate_shares(a.case, a.cloud)
+    if shares is not None and len(shares["Time"]):
+        print("  agglomerates %d of %d parcels; shares of the primaries in sizes 1, 2, 3, "
+              "4+: %.3f %.3f %.3f %.3f" % tuple([shares[k][-1] for k in (
+                  "agglomerates", "parcels", "share1", "share2", "share3", "share4plus")]))
+    else:
+        shares = None
+    draw(c, a.output, a.title, shares)
     print("Wrote %s" % a.output)
     return 0
 

@@ -27,6 +27,8 @@ Only ASCII files are read (``writeFormat ascii;``), plain or gzipped
   (columns Time, collisions, bounces, agglomerations, repeats,
   wallCollisions, parcels; a '#' header names them), over restarts;
 - read_contacts: the contactCounter's counts (pairCollision's contacts);
+- read_agglomerate_shares: agglomerateSizes' shares of the primaries by
+  cluster size at every write;
 - read_scene: the scene report's blocks scene and measured.
 """
 
@@ -448,14 +450,18 @@ def snapshot(case, time=None, centre=None, size=DEFAULT_SIZE, cloud="kinematicCl
 
 COLUMNS = ("Time", "collisions", "bounces", "agglomerations", "repeats",
            "wallCollisions", "parcels")
+# agglomerateSizes' shares.dat
+SHARES_COLUMNS = ("Time", "parcels", "agglomerates", "primaries", "share1", "share2",
+                  "share3", "share4plus")
 
 
 class CollisionsError(RuntimeError):
     """A case without counters, or counters that cannot be read."""
 
 
-def _read_one(path):
-    """The columns of one collisions.dat as a dict of arrays (possibly empty)."""
+def _read_one(path, required=COLUMNS):
+    """The columns of one collisions.dat (or of a file of the same layout
+    with the columns ``required``) as a dict of arrays (possibly empty)."""
     names = None
     rows = []
     with open(path) as fh:
@@ -472,8 +478,8 @@ def _read_one(path):
                 rows.append([float(w) for w in s.split()])
             except ValueError:
                 raise CollisionsError("%s: cannot read the line %r" % (path, s))
-    names = names or list(COLUMNS)
-    missing = [c for c in COLUMNS if c not in names]
+    names = names or list(required)
+    missing = [c for c in required if c not in names]
     if missing:
         raise CollisionsError("%s: no column(s) %s in the header" % (path, ", ".join(missing)))
     if rows and any(len(r) != len(names) for r in rows):
@@ -483,12 +489,12 @@ def _read_one(path):
     return {c: data[:, k] for k, c in enumerate(names)}
 
 
-def output_folders(case, cloud, filename):
-    """(base, [(start time, name), ...]): the model's output folder
-    postProcessing/<cloud>/cohesiveHardSphere of ``case`` and its start-time
-    folders that hold ``filename``, in time order (a restart writes one per
-    start time)."""
-    base = os.path.join(case, "postProcessing", cloud, "cohesiveHardSphere")
+def output_folders(case, cloud, filename, writer="cohesiveHardSphere"):
+    """(base, [(start time, name), ...]): the output folder
+    postProcessing/<cloud>/<writer> of ``case`` (the model's by default)
+    and its start-time folders that hold ``filename``, in time order (a
+    restart writes one per start time)."""
+    base = os.path.join(case, "postProcessing", cloud, writer)
     folders = []
     if os.path.isdir(base):
         for name in os.listdir(base):
@@ -539,6 +545,23 @@ def read_collisions(case, cloud="kinematicCloud"):
                                    np.nan)
     out["folders"] = [name for t, name in folders]
     return out
+
+
+def read_agglomerate_shares(case, cloud="kinematicCloud"):
+    """agglomerateSizes' shares.dat of ``case`` in time order over all
+    start-time folders (a restart replaces what the earlier folders hold
+    after it): a dict of float arrays keyed by its columns (``Time``,
+    ``parcels``, ``agglomerates``, ``primaries``, ``share1``, ``share2``,
+    ``share3``, ``share4plus``); None when the case has none."""
+    base, folders = output_folders(case, cloud, "shares.dat", "agglomerates")
+    if not folders:
+        return None
+    parts = []
+    for t, name in folders:
+        part = _read_one(os.path.join(base, name, "shares.dat"), SHARES_COLUMNS)
+        parts = [{c: p[c][p["Time"] <= t] for c in p} for p in parts]
+        parts.append(part)
+    return {c: np.concatenate([p[c] for p in parts]) for c in parts[-1]}
 
 
 class SceneError(RuntimeError):

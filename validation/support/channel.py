@@ -124,4 +124,10 @@ def check_books(case, n0, proc):
         assert np.all((x[:, 1] >= r * (1 - 1e-9)) & (x[:, 1] <= H - r * (1 - 1e-9)))
     assert ("collisions %d, agglomerations %d" % (c["collisions"][-1], c["agglomerations"][-1])
             in proc.stdout)
+    # agglomerateSizes at the writes: the primaries in flight, the parcels
+    shares = readers.read_agglomerate_shares(case)
+    for row in zip(*(shares[k] for k in ("Time", "parcels", "primaries"))):
+        k = np.argmin(np.abs(c["time"] - row[0]))
+        assert row[1] == c["parcels"][k] and row[2] == n0 - deposited[k]
+    assert len(shares["Time"]) >= 4
     return c, times
