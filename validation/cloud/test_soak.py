@@ -17,15 +17,19 @@ def test_elastic_gas_keeps_its_energy_and_memory_over_1e5_steps(tmp_path):
     # round-off (1e-16 a collision, as a random walk)
     assert abs(E1 - E0) <= 1e-11 * E0, (E0, E1, E1 / E0 - 1)
     # Resident memory after the first thousand steps (the first 5% of the
-    # run, set-up included) against the rest of it, every particle in
+    # run, set-up included) against the rest of it up to the last 5% (the
+    # final write's buffers and the teardown, once), every particle in
     # flight and colliding throughout: no growth beyond the allocator's
     # rounding (1 MB)
     t = np.array([s[0] for s in samples])
     rss = np.array([s[1] for s in samples])
     assert len(t) > 50, "too few memory samples"
     early = rss[(t > 0.03 * t[-1]) & (t <= 0.05 * t[-1])].max()
-    late = rss[t > 0.05 * t[-1]].max()
-    assert late <= early + 1.0, (early, late)
+    run = (t > 0.05 * t[-1]) & (t < 0.95 * t[-1])
+    late = rss[run].max()
+    grown = t[run][rss[run] > early + 1.0]
+    assert late <= early + 1.0, (early, late, "first above at %.3g of the run's %.3g s"
+                                 % (grown[0] / t[-1], t[-1]))
 
 
 def test_walled_agglomerating_gas_keeps_its_books_over_1e5_steps(tmp_path):
