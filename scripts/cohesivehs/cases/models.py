@@ -60,10 +60,11 @@ def soft_block(cal, resolution, alpha=None, gamma=None, mu=FRICTION):
 
 
 def with_contact_counter(text):
-    """kinematicCloudProperties text with the contactCounter cloud function."""
-    return replace_one(r"(?m)^cloudFunctions\s*\{\s*\}",
+    """kinematicCloudProperties text with the contactCounter cloud function
+    added to its cloudFunctions (the channel's has agglomerateSizes)."""
+    return replace_one(r"(?m)^cloudFunctions\s*\{",
                 "cloudFunctions\n{\n    contacts\n    {\n        type    contactCounter;\n"
-                "    }\n}", text, "empty cloudFunctions")
+                "    }\n", text, "cloudFunctions")
 
 
 def with_young(text, E):
