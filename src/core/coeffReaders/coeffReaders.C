@@ -186,4 +186,15 @@ bool Foam::coeffReaders::getSwitch(const dictionary& dict, const word& key)
 }
 
 
+bool Foam::coeffReaders::getSwitchOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const bool def
+)
+{
+    return dict.found(key, keyType::LITERAL) ? getSwitch(dict, key) : def;
+}
+
+
 // ************************************************************************* //

@@ -93,6 +93,14 @@ scalar getScalarOrDefault
 //- Required on/off keyword (on/off, yes/no, true/false)
 bool getSwitch(const dictionary& dict, const word& key);
 
+//- getSwitch, or def where dict has no key
+bool getSwitchOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const bool def
+);
+
 //- Stop where key holds a dictionary and a single value belongs (OpenFOAM's
 //  reader would abort with a stack trace)
 void checkPrimitive(const dictionary& dict, const word& key);

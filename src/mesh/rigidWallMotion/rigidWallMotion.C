@@ -47,6 +47,8 @@ Foam::rigidWallMotion::rigidWallMotion
     length_(tracked.size(), Zero),
     inverse_(tracked.size()),
     translations_(periodicTranslations(mesh).translations()),
+    normals_(tracked.size()),
+    along_(tracked.size()),
     velocity_(tracked.size(), Zero),
     spin_(tracked.size(), Zero)
 {
@@ -94,7 +96,9 @@ Foam::rigidWallMotion::rigidWallMotion
         {
             continue;
         }
-        const vectorField nf(patches[patchi].faceNormals());
+        // The mesh is static: its normals once
+        normals_[patchi] = patches[patchi].faceNormals();
+        const vectorField& nf = normals_[patchi];
         const vectorField& Cf = patches[patchi].faceCentres();
         scalar* A = &normal[m*patchi];
         forAll(Cf, facei)
@@ -173,11 +177,15 @@ void Foam::rigidWallMotion::update(const volVectorField& U)
         {
             continue;
         }
-        const vectorField nf(patches[patchi].faceNormals());
+        // The faces' velocities along them, for the fit too
+        const vectorField& nf = normals_[patchi];
+        vectorField& along = along_[patchi];
+        along.setSize(Up.size());
         scalar* b = &bounds[7*patchi];
         forAll(Up, facei)
         {
-            const vector Ut(alongPlane(Up[facei], nf[facei]));
+            along[facei] = alongPlane(Up[facei], nf[facei]);
+            const vector& Ut = along[facei];
             for (direction d = 0; d < 3; ++d)
             {
                 b[d] = min(b[d], Ut[d]);
@@ -229,13 +237,11 @@ void Foam::rigidWallMotion::update(const volVectorField& U)
     scalarList rhs(6*nPatches, Zero);
     for (const label patchi : fitted)
     {
-        const fvPatchVectorField& Up = U.boundaryField()[patchi];
-        const vectorField nf(patches[patchi].faceNormals());
         const vectorField& Cf = patches[patchi].faceCentres();
         scalar* b = &rhs[6*patchi];
-        forAll(Up, facei)
+        forAll(Cf, facei)
         {
-            const vector Ut(alongPlane(Up[facei], nf[facei]));
+            const vector& Ut = along_[patchi][facei];
             const vector rUt
             (
                 ((Cf[facei] - centre_[patchi])/length_[patchi]) ^ Ut
@@ -267,12 +273,11 @@ void Foam::rigidWallMotion::update(const volVectorField& U)
         velocity_[patchi] = vector(y[0], y[1], y[2]);
         spin_[patchi] = vector(y[3], y[4], y[5])/length_[patchi];
 
-        const fvPatchVectorField& Up = U.boundaryField()[patchi];
-        const vectorField nf(patches[patchi].faceNormals());
+        const vectorField& nf = normals_[patchi];
         const vectorField& Cf = patches[patchi].faceCentres();
-        forAll(Up, facei)
+        forAll(Cf, facei)
         {
-            const vector Ut(alongPlane(Up[facei], nf[facei]));
+            const vector& Ut = along_[patchi][facei];
             const vector fit
             (
                 along

@@ -84,6 +84,11 @@ class rigidWallMotion
         //- The cyclic translations (a spin's images must move alike)
         List<vector> translations_;
 
+        //- Each tracked patch's face normals (a static mesh's), and its
+        //  faces' velocities along them at the last update
+        List<vectorField> normals_;
+        List<vectorField> along_;
+
         //- Each patch's translation and spin
         List<vector> velocity_;
         List<vector> spin_;

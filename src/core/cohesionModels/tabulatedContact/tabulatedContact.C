@@ -117,9 +117,7 @@ Foam::tabulatedContact::tabulatedContact
     const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
     EEff_ = contactModulus(E, nu, particleMaterial);
     Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
-    attractionTail_ =
-        dict.found("attractionTail", keyType::LITERAL)
-     && getSwitch(dict, "attractionTail");
+    attractionTail_ = getSwitchOrDefault(dict, "attractionTail", false);
 
     // No finite damping gives e = 0
     e_ = getScalar(coeffs, "e", range{0, false, 1, true, false});

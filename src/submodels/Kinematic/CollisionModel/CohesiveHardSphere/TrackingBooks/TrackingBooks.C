@@ -38,11 +38,7 @@ Foam::TrackingBooks<CloudType>::TrackingBooks
 :
     cloud_(cloud),
     handOff_(handOff),
-    active_
-    (
-        !coeffs.found("trackingBooks", keyType::LITERAL)
-     || coeffReaders::getSwitch(coeffs, "trackingBooks")
-    ),
+    active_(coeffReaders::getSwitchOrDefault(coeffs, "trackingBooks", true)),
     recorded_(false),
     parcels_(0),
     injected_(0),
