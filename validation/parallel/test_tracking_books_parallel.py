@@ -8,6 +8,7 @@ import pytest
 from cohesivehs import readers
 from cohesivehs.cases import gas as hdg
 
+from support.scenes import log_of
 from support.walls import books_case, collector, outlet, restore0
 
 
@@ -27,8 +28,9 @@ def test_cloud_tracking_books_decomposed(tmp_path):
 
     case = books_case(tmp_path, "removed")
     collector(case)
-    with pytest.raises(RuntimeError) as err:
+    with pytest.raises(RuntimeError):
         run_decomposed(case)
-    log = " ".join(str(err.value).split())
+    # The whole log: the ranks' error output need not come last in it
+    log = " ".join(log_of(case).split())
     assert re.search(r"1 parcels now \(expected 2\)\. Particles \(origProc origId\) missing, "
                      r"with the processor that held them: \(0 0\) on 1 ", log), log[-3000:]
