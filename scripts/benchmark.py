@@ -85,6 +85,10 @@ def parse_args(argv=None):
                    "(for example channel:20000:1,gas:20000:1); default all")
     p.add_argument("--soft-budget", type=float, default=180.0, metavar="S",
                    help="skip a soft-sphere table run estimated to take longer")
+    p.add_argument("--candidates", default=None, metavar="LIST",
+                   help="accuracy parts: rerun only these candidates (comma-separated "
+                   "names, for example hardHertzDMT), the reference and the others' "
+                   "rows kept from OUT's earlier runs CSV")
     return p.parse_args(argv)
 
 
@@ -109,10 +113,11 @@ def main(argv=None):
         rows = part_table(a.out, a.quick, sizes, resolutions, a.soft_budget, cal)
         print()
         print(format_table(rows))
+    only = a.candidates.split(",") if a.candidates else None
     if a.part in ("all", "accuracy"):
-        part_accuracy(a.out, a.quick, cal)
+        part_accuracy(a.out, a.quick, cal, only)
     if a.part == "accuracy-channel":     # not in all: a CPU hour
-        part_accuracy_channel(a.out, a.quick, cal)
+        part_accuracy_channel(a.out, a.quick, cal, only)
     if a.part in ("all", "stability"):
         part_stability(a.out, a.quick, cal)
     if a.part in ("all", "scaling"):

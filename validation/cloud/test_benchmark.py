@@ -263,6 +263,32 @@ def test_accuracy_summary_errors():
     assert res["sizeError"] == pytest.approx(0.5)
 
 
+def test_rerun_of_some_candidates_keeps_the_other_rows(tmp_path):
+    """--candidates: the earlier runs' rows come back as they were written
+    (numbers as numbers, the resolution's label as written), less the
+    rerun candidates'; the rerun's rows go in their candidate's place; an
+    unknown name or a missing file is refused by name."""
+    names = [c[0] for c in accuracy.accuracy_candidates(False)]
+    rows = [{"name": n, "label": n, "model": "m", "seed": 1, "N": 10, "T": 1e-4,
+             "resolution": r, "collisions": 3, "fraction": 0.5}
+            for n, r in (("reference_res2.5", 2.5), ("reference", 5), (names[0], ""),
+                         (names[1], ""), (names[2], 5))]
+    core.write_csv(str(tmp_path / "accuracy_runs.csv"), rows, list(rows[0]))
+    kept = accuracy.read_runs(str(tmp_path), "accuracy", [names[1]])
+    assert [r["name"] for r in kept] == [r["name"] for r in rows]
+    assert kept[1]["resolution"] == "5" and kept[0]["resolution"] == "2.5"
+    assert kept[1]["collisions"] == 3 and isinstance(kept[1]["collisions"], int)
+    assert kept[1]["fraction"] == 0.5
+    rerun = accuracy.accuracy_runs(str(tmp_path), None, [], 5, False, None,
+                                   only=[names[1]], kept=kept)
+    assert [r["name"] for r in rerun] == ["reference_res2.5", "reference", names[0], names[2]]
+    with pytest.raises(SystemExit, match="no candidate nosuch"):
+        accuracy.read_runs(str(tmp_path), "accuracy", ["nosuch"])
+    with pytest.raises(SystemExit, match="has none"):
+        accuracy.read_runs(str(tmp_path), "accuracy_channel", [names[1]])
+    assert accuracy.read_runs(str(tmp_path), "accuracy", None) == []
+
+
 def write_profile(path, triggers):
     """A uniform/profiling file as OpenFOAM v1912 writes it, of the triggers
     (description, calls, totalTime [s]), below an application trigger."""

@@ -101,6 +101,47 @@ def test_measured_numbers_against_the_counters(paper_gas):
                                                             rel=1e-9)
 
 
+def test_share_below_the_critical_speed_holds_every_agglomerate(paper_gas):
+    """Every agglomerate came below its pair's critical speed (Eq. 20 in the
+    first exchange); a few slow sliding pairs bounce all the same, sent
+    away faster than they came by the paper's Eq. 21 repeats (law.md). The
+    share is the count over the collisions, and the log says it."""
+    g, (_, measured), dat = paper_gas
+    slow = measured["collisionsBelowCriticalSpeed"]
+    assert dat[-1, 3] <= slow <= 1.1 * dat[-1, 3]
+    assert measured["shareBelowCriticalSpeed"] == pytest.approx(slow / dat[-1, 1], rel=1e-12)
+    log = " ".join(log_of(g["directory"]).split())
+    said = re.findall(r"share of collisions below the critical speed ([\d.e+-]+) ?: these stick",
+                      log)
+    assert said and float(said[-1]) == pytest.approx(measured["shareBelowCriticalSpeed"],
+                                                     rel=1e-3)
+
+
+@pytest.mark.parametrize("change, slow", [({"tangentialCriterion": "none"}, "all stick"),
+                                          ({"agglomeration": "off"}, "none stick"),
+                                          ({"cohesion": "none"}, "none slow")],
+                         ids=["Eq. 20 alone", "agglomeration off", "cohesion none"])
+def test_share_below_the_critical_speed_against_the_agglomerates(tmp_path, change, slow):
+    """By Eq. 20 alone a pair agglomerates exactly when it came below its
+    critical speed: the count is collisions.dat's agglomerations. Without
+    agglomeration the slow collisions are counted still (they would stick);
+    without cohesion none is below the critical speed, and the report says
+    that no agglomerate forms."""
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs.update(change)
+    g = gas(tmp_path / "gas", coeffs=coeffs, steps=40)
+    measured = read_scene(g["directory"])[1]
+    below, agglomerated = measured["collisionsBelowCriticalSpeed"], measured["agglomerations"]
+    assert measured["collisions"] > 50
+    assert counters(g["directory"])[-1, 3] == agglomerated
+    if slow == "all stick":
+        assert below == agglomerated > 0
+    else:
+        assert agglomerated == 0 and (below > 0) == (slow == "none stick")
+    log = " ".join(log_of(g["directory"]).split())
+    assert ("none slow enough to stick: no agglomerate forms" in log) == (slow == "none slow")
+
+
 def test_paper_quartz_is_outside_dmt_and_one_way_warns(paper_gas):
     """The paper's quartz pair has a Tabor parameter near 1: outside rigid
     (DMT) adhesion, which warns; a mass loading of ~90 in a one-way cloud

@@ -2,12 +2,15 @@
 are judged on are the step's over all processors, so every rank says the
 same verdict at the same step as serial, and onInvalidScene stop stops
 every rank there (validation/cloud/test_scene.py)."""
+import copy
 import re
 
 import pytest
 
+from cohesivehs import materials
 from cohesivehs.cases import gas as hdg
 
+from support.cloud import counters
 from support.scenes import log_of, packed_bed, read_scene
 
 
@@ -34,3 +37,17 @@ def test_collapse_verdict_on_two_ranks(tmp_path):
     assert re.search(r"At step %d of this run .*onInvalidScene stop: the run stops here" % first,
                      text), text[-3000:]
     assert read_scene(g["directory"])[1]["steps"] == first
+
+
+def test_share_below_the_critical_speed_is_summed_over_ranks(tmp_path):
+    """By Eq. 20 alone every collision below the critical speed
+    agglomerates, on any split: the report's count, summed over the ranks,
+    is the counters' agglomerations (validation/cloud/test_scene.py)."""
+    coeffs = copy.deepcopy(materials.PAPER_COEFFS)
+    coeffs["tangentialCriterion"] = "none"
+    g = hdg.make_case(str(tmp_path / "gas"), n=400, phi=0.2, seed=2, coeffs=coeffs,
+                      end_time=40 * 0.02 * 10e-6 / 0.05)
+    hdg.run_case(g["directory"], ranks=2, n=(2, 1, 1))
+    measured = read_scene(g["directory"])[1]
+    assert measured["collisionsBelowCriticalSpeed"] == measured["agglomerations"] \
+        == counters(g["directory"])[-1, 3] > 0

@@ -13,7 +13,7 @@ NUMBER = r"([-\d.e+]+)"
 def dmt(pair=PAIR, **changes):
     c = pair.coeffs("hertzDMT")
     for key, value in changes.items():
-        if key in ("A", "E", "nu", "Dc"):
+        if key in ("A", "E", "nu", "Dc", "attractionTail", "frictionLoad"):
             c["hertzDMTCoeffs"][key] = value
         else:
             c[key] = value

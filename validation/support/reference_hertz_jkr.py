@@ -109,6 +109,14 @@ class JKR(NamedTuple):
 def departure(p, v, alpha, steps=STEPS):
     """Departure speed of a head-on contact at approach speed v (0: it
     sticks), by RK4 in delta with a fixed step."""
+    return contact(p, v, alpha, steps)[0]
+
+
+def contact(p, v, alpha, steps=STEPS):
+    """(departure speed, slider load) of a head-on contact at approach speed
+    v: the load int (F(a) + 2 F_c) dt [N s] that a Coulomb slider bears (the
+    soft sphere's |F_ne + 2 F_pulloff|), integrated at RK4's stages as a
+    third state; inf for a pair that sticks."""
     scale = math.sqrt(p.m * (p.a_c**2 / p.R) / p.pull_off)
     hertz = (p.m**2 / (p.E**2 * p.R * max(v, 1e-300))) ** 0.2
     dt = min(scale, hertz) / steps
@@ -118,6 +126,9 @@ def departure(p, v, alpha, steps=STEPS):
         eta = alpha * math.sqrt(p.m * 2 * p.E * a)
         return (-p.force(a) - eta * rate) / p.m
 
+    def load(delta):
+        return p.force(p.radius(delta)) + 2 * p.pull_off
+
     def rk4(delta, rate, h):
         a1 = accel(delta, rate)
         r2 = rate + 0.5 * h * a1
@@ -126,25 +137,28 @@ def departure(p, v, alpha, steps=STEPS):
         a3 = accel(delta + 0.5 * h * r2, r3)
         r4 = rate + h * a3
         a4 = accel(delta + h * r3, r4)
+        carried = h / 6 * (load(delta) + 2 * load(delta + 0.5 * h * rate)
+                           + 2 * load(delta + 0.5 * h * r2) + load(delta + h * r3))
         return (delta + h / 6 * (rate + 2 * r2 + 2 * r3 + r4),
-                rate + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4))
+                rate + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4), carried)
 
     end = p.delta_c
-    delta, rate = 0.0, v
+    delta, rate, borne = 0.0, v, 0.0
     for _ in range(1000 * steps):
-        new_delta, new_rate = rk4(delta, rate, dt)
+        new_delta, new_rate, carried = rk4(delta, rate, dt)
         if new_delta <= end and new_rate < 0:
             # The breakage within the step: bisection on the partial step
             lo, hi = 0.0, dt
             for _ in range(100):
                 h = 0.5 * (lo + hi)
-                d, r = rk4(delta, rate, h)
+                d, r, _ = rk4(delta, rate, h)
                 lo, hi = (h, hi) if d > end else (lo, h)
-            return -rk4(delta, rate, 0.5 * (lo + hi))[1]
-        delta, rate = new_delta, new_rate
+            _, r, carried = rk4(delta, rate, 0.5 * (lo + hi))
+            return -r, borne + carried
+        delta, rate, borne = new_delta, new_rate, borne + carried
         # Damping only removes energy: short of the breakage's, it sticks
         if 0.5 * p.m * rate**2 + p.work(p.radius(delta)) - p.work(p.a_c) < 0:
-            return 0.0
+            return 0.0, math.inf
     raise RuntimeError("the JKR contact at %g m/s did not end" % v)
 
 

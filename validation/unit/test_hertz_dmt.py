@@ -214,12 +214,13 @@ def test_oblique_bounce_departs_as_head_on_without_repeats(resolved_crit):
 
 
 def test_tangential_by_the_papers_friction_law_with_the_cohesive_load():
-    """The calculator's whole collision is the paper's law (reference_law.py)
-    with the Jn,c it got from hertzDMT: Eq. 7 with the cohesive load."""
+    """With frictionLoad hardSphere the calculator's whole collision is the
+    paper's law (reference_law.py) with the Jn,c it got from hertzDMT: Eq. 7
+    with the cohesive load (the resolved load: test_friction_load.py)."""
     rng = np.random.default_rng(5)
     pairs = random_pairs(rng, 60)
     outcomes = set()
-    for p, r in zip(pairs, cc.run(dmt(), pairs)):
+    for p, r in zip(pairs, cc.run(dmt(frictionLoad="hardSphere"), pairs)):
         if r["repeats"]:
             continue
         given = dmt(cohesion="constantImpulse", constantImpulseCoeffs={"Jnc": r["Jnc"]})
@@ -235,14 +236,15 @@ def test_tangential_by_the_papers_friction_law_with_the_cohesive_load():
 
 
 def test_sliding_capture_repeats_until_it_sticks(resolved_crit):
-    """Under the paper's Eq. 21 a sliding pair that sticks normally repeats at
-    its approach speed, each repeat taking 7 f (1 + e) n.G0 of slip, then
+    """On the hard sphere's load (frictionLoad hardSphere), under the
+    paper's Eq. 21 a sliding pair that sticks normally repeats at its
+    approach speed, each repeat taking 7 f (1 + e) n.G0 of slip, then
     sticks and agglomerates as with Eq. 20 alone; without friction the slip
     never goes and the cap agglomerates it."""
     vn = 0.5 * resolved_crit
     p = oblique(vn, 8 * vn)
-    (paper,) = cc.run(dmt(), [p])
-    (none,) = cc.run(dmt(tangentialCriterion="none"), [p])
+    (paper,) = cc.run(dmt(frictionLoad="hardSphere"), [p])
+    (none,) = cc.run(dmt(frictionLoad="hardSphere", tangentialCriterion="none"), [p])
     assert paper["regime"] == "slide" and paper["outcome"] == "agglomerate"
     # slip 8 vn, 2.0 vn taken per sliding exchange: three slide, the fourth sticks
     assert paper["repeats"] == math.ceil(8 / (7 * 0.15 * (1 + E))) - 1

@@ -128,13 +128,15 @@ def accuracy_candidates(quick):
     return out
 
 
-def accuracy_runs(folder, make, seeds, resolution, quick, cal):
+def accuracy_runs(folder, make, seeds, resolution, quick, cal, only=None, kept=()):
     """Every run of a scene's accuracy part, one after the other, as rows:
     the reference (pairHertzDMT at 70 GPa, collisionResolutionSteps
     ``resolution``) at half and twice the resolution on the first seed,
     then on every seed, then each candidate on every seed. ``make(directory,
-    model, seed, kwargs)`` builds a case (gas_case or channel_accuracy_case)."""
-    rows = []
+    model, seed, kwargs)`` builds a case (gas_case or channel_accuracy_case).
+    With ``only`` (candidate names) just those run, and the rows ``kept``
+    (an earlier run's) stand for the rest, in their order."""
+    rows = [] if only is None else [r for r in kept if r["name"] not in only]
 
     def run(name, label, model, seed, kwargs):
         d = os.path.join(folder, "%s_seed%d" % (name, seed))
@@ -150,20 +152,53 @@ def accuracy_runs(folder, make, seeds, resolution, quick, cal):
                                    "fraction", "cost", "subCycles")}, flush=True)
         clean_fields(d)
 
-    ref_kw = {"young": E, "resolution": resolution}
-    for res in (resolution / 2, 2 * resolution):
-        run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
-            seeds[0], dict(ref_kw, resolution=res))
-    for seed in seeds:
-        run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
-            seed, ref_kw)
-    for name, label, model, kw in accuracy_candidates(quick):
+    if only is None:
+        ref_kw = {"young": E, "resolution": resolution}
+        for res in (resolution / 2, 2 * resolution):
+            run("reference_res%g" % res, "reference at resolution %g" % res, "pairHertzDMT",
+                seeds[0], dict(ref_kw, resolution=res))
         for seed in seeds:
-            run(name, label, model, seed, kw)
+            run("reference", "pairCollision hertzDMT, E = 70 GPa (reference)", "pairHertzDMT",
+                seed, ref_kw)
+    for name, label, model, kw in accuracy_candidates(quick):
+        if only is None or name in only:
+            for seed in seeds:
+                run(name, label, model, seed, kw)
+    order = [c[0] for c in accuracy_candidates(quick)]
+    rows.sort(key=lambda r: (r["name"] in order, order.index(r["name"])
+                             if r["name"] in order else 0))
     return rows
 
 
-def part_accuracy(out, quick, cal):
+def read_runs(out, stem, only):
+    """The rows of OUT/<stem>_runs.csv (numbers as numbers) that a rerun of
+    the candidates ``only`` keeps; none without ``only``."""
+    if only is None:
+        return []
+    path = os.path.join(out, stem + "_runs.csv")
+    if not os.path.isfile(path):
+        raise SystemExit("--candidates reruns some candidates beside an earlier run's "
+                         "rows, and %s has none" % path)
+    with open(path) as fh:
+        rows = list(csv.DictReader(fh))
+    names = {c[0] for c in accuracy_candidates(False)}
+    for name in only:
+        if name not in names:
+            raise SystemExit("--candidates: no candidate %s (the candidates: %s)"
+                             % (name, " ".join(sorted(names))))
+    for r in rows:
+        for k, v in r.items():
+            if k in ("name", "label", "model", "resolution"):
+                continue
+            if v == "":
+                continue
+            number = float(v)
+            r[k] = int(number) if number.is_integer() and k in (
+                "seed", "N", "collisions", "agglomerations", "subCycles", "steps") else number
+    return rows
+
+
+def part_accuracy(out, quick, cal, only=None):
     """Error against cost on the cohesive gas (area fraction 0.2, u_scale
     5 cm/s, step 4e-6 s), ACC_N particles (quick: 300) over ACC_T
     (quick: 0.4 of it), against a truth: pairCollision with pairModel hertzDMT
@@ -185,7 +220,7 @@ def part_accuracy(out, quick, cal):
     def make(d, model, seed, kwargs):
         return gas_case(d, n, model, cal, steps=steps, delta_t=dt, seed=seed, base=n, **kwargs)
     rows = accuracy_runs(os.path.join(out, "cases", "accuracy"), make, seeds, ACC_RESOLUTION,
-                         quick, cal)
+                         quick, cal, only, read_runs(out, "accuracy", only))
     summary = write_accuracy(out, "accuracy", rows)
     plot_accuracy_scenes(out, gas=summary)
     return summary
@@ -414,7 +449,7 @@ def channel_accuracy_case(directory, model, cal=None, nx=ACC_CH_NX, phi=ACC_CH_P
     return case
 
 
-def part_accuracy_channel(out, quick, cal):
+def part_accuracy_channel(out, quick, cal, only=None):
     """Error against cost in the channel (channel_accuracy_case: ACC_CH_NX
     cell long, area fraction ACC_CH_PHI, 716 particles), over ACC_CH_T
     (quick: a fifth) from ACC_CH_SEEDS initial positions (quick: 2), the
@@ -429,7 +464,8 @@ def part_accuracy_channel(out, quick, cal):
     def make(d, model, seed, kwargs):
         return channel_accuracy_case(d, model, cal, steps=steps, seed=seed, **kwargs)
     rows = accuracy_runs(os.path.join(out, "cases", "accuracyChannel"), make, seeds,
-                         ACC_CH_RESOLUTION, quick, cal)
+                         ACC_CH_RESOLUTION, quick, cal, only,
+                         read_runs(out, "accuracy_channel", only))
     summary = write_accuracy(out, "accuracy_channel", rows)
     plot_accuracy_scenes(out, channel=summary)
     return summary

@@ -109,6 +109,9 @@ class Contact(NamedTuple):
     contact_time: float     # [s], to separation (or to when it was found stuck)
     max_overlap: float      # [m]
     seconds: float          # wall time of the integration
+    slider_load: float      # [N s], int (k delta^(3/2) + F_pull) dt: the
+                            # load that a Coulomb slider bears, the soft
+                            # sphere's |F_rep| + F_adh (PairHertzDMT)
 
 
 def collide(pair, v, alpha, adhesion=True, steps_per_contact=STEPS_PER_CONTACT):
@@ -128,7 +131,11 @@ def collide(pair, v, alpha, adhesion=True, steps_per_contact=STEPS_PER_CONTACT):
         root = math.sqrt(d)
         return (F - k * d * root - eta * math.sqrt(root) * rate) / m
 
+    def load(delta):
+        return k * max(delta, 0.0) ** 1.5 + F
+
     def rk4(delta, rate, h):
+        # The slider's load integrated at the same stages, a third state
         a1 = accel(delta, rate)
         a2 = accel(delta + 0.5 * h * rate, rate + 0.5 * h * a1)
         r2 = rate + 0.5 * h * a1
@@ -136,20 +143,22 @@ def collide(pair, v, alpha, adhesion=True, steps_per_contact=STEPS_PER_CONTACT):
         r3 = rate + 0.5 * h * a2
         a4 = accel(delta + h * r3, rate + h * a3)
         r4 = rate + h * a3
+        carried = h / 6 * (load(delta) + 2 * load(delta + 0.5 * h * rate)
+                           + 2 * load(delta + 0.5 * h * r2) + load(delta + h * r3))
         return (delta + h / 6 * (rate + 2 * r2 + 2 * r3 + r4),
-                rate + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4))
+                rate + h / 6 * (a1 + 2 * a2 + 2 * a3 + a4), carried)
 
-    delta, rate, t, steps, max_overlap = 0.0, v, 0.0, 0, 0.0
+    delta, rate, t, steps, max_overlap, borne = 0.0, v, 0.0, 0, 0.0, 0.0
     max_steps = STICK_AFTER * steps_per_contact
     while steps < max_steps:
-        new_delta, new_rate = rk4(delta, rate, dt)
+        new_delta, new_rate, carried = rk4(delta, rate, dt)
         steps += 1
         if new_delta <= 0.0:
             # Land on delta = 0 within the step: Newton on the partial step,
             # kept inside the bracket [a, b] where delta changes sign
             a, b, h = 0.0, dt, dt * delta / (delta - new_delta)
             for _ in range(60):
-                end_delta, end_rate = rk4(delta, rate, h)
+                end_delta, end_rate, end_carried = rk4(delta, rate, h)
                 if abs(end_delta) <= 1e-14 * max_overlap:
                     break
                 a, b = (h, b) if end_delta > 0 else (a, h)
@@ -157,15 +166,15 @@ def collide(pair, v, alpha, adhesion=True, steps_per_contact=STEPS_PER_CONTACT):
                 if not a < h < b:
                     h = 0.5 * (a + b)
             return Contact("bounce", -end_rate / v, steps, t + h, max_overlap,
-                           time.perf_counter() - start)
-        delta, rate, t = new_delta, new_rate, t + dt
+                           time.perf_counter() - start, borne + end_carried)
+        delta, rate, t, borne = new_delta, new_rate, t + dt, borne + carried
         max_overlap = max(max_overlap, delta)
         # Damping only removes energy: below zero the pair cannot get out
         energy = 0.5 * m * rate**2 + 0.4 * k * delta**2.5 - F * delta
         if energy < 0.0:
             break
     return Contact("agglomerate", 0.0, steps, t, max_overlap,
-                   time.perf_counter() - start)
+                   time.perf_counter() - start, math.inf)
 
 
 @functools.lru_cache(maxsize=None)

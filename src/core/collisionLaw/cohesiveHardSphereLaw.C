@@ -155,7 +155,11 @@ Foam::cohesiveHardSphereLaw::exchange Foam::cohesiveHardSphereLaw::impulse
     ex.t = magGct0 > 0 ? Gct0/magGct0 : Zero;
 
     // Cohesion presses the surfaces together: it adds to the friction load
-    const scalar JtSlide = -f*(mag(ex.Jna) + ex.Jnc);
+    const scalar load =
+        cohesive.frictionLoad == cohesionModel::hardSphereLoad
+      ? mag(ex.Jna) + ex.Jnc
+      : cohesive.frictionLoad;
+    const scalar JtSlide = -f*load;
     const scalar JtStick = -(2.0/7.0)*m*magGct0;
 
     // Eq. 9; without slip, or at exact equality, the pair sticks
@@ -303,6 +307,7 @@ Foam::cohesiveHardSphereLaw::outcome Foam::cohesiveHardSphereLaw::collide
         if (exchangei == 0)
         {
             result.sliding = ex.sliding;
+            result.belowCritical = ex.normalCaptured;
         }
         result.add(ex);
 

@@ -181,6 +181,10 @@ public:
             //- Regime of the first exchange
             bool sliding = false;
 
+            //- Eq. 20 held in the first exchange: the pair came below its
+            //  critical sticking speed
+            bool belowCritical = false;
+
             //- Immediate re-collisions (paper reading of Eq. 21)
             label repeats = 0;
         };

@@ -33,7 +33,8 @@ Usage
     \verbatim
     autoPtr<cohesionModel> law(cohesionModel::New(coeffs));
     const cohesionModel::impulse J = law->Jnc(mEff, rEff, nG0);  // nG0 > 0
-    // J.Jnc [N s] >= 0; J.tc [s], 0 for a law without a duration
+    // J.Jnc [N s] >= 0; J.tc [s], 0 for a law without a duration;
+    // J.frictionLoad [N s], or hardSphereLoad
     \endverbatim
 
 SourceFiles
@@ -130,7 +131,17 @@ public:
 
         //- Duration over which the attraction acts [s]; 0 if the law has none
         scalar tc;
+
+        //- The normal load's impulse that the friction acts against [N s]:
+        //  Coulomb's f times it bounds the tangential impulse; the hard
+        //  sphere's |Jn,a| + Jn,c (Eq. 7 with the cohesive load) where it
+        //  is hardSphereLoad
+        scalar frictionLoad;
     };
+
+    //- impulse::frictionLoad of a law that leaves the load to the hard
+    //  sphere
+    static constexpr scalar hardSphereLoad = -1;
 
 
     //- Runtime type information

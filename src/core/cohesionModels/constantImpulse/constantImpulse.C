@@ -49,7 +49,7 @@ Foam::cohesionModel::impulse Foam::cohesionModels::constantImpulse::Jnc
     const scalar
 ) const
 {
-    return impulse{Jnc_, 0};
+    return impulse{Jnc_, 0, hardSphereLoad};
 }
 
 

@@ -67,7 +67,7 @@ Foam::cohesionModel::impulse Foam::cohesionModels::hamakerContact::Jnc
 
     const scalar F = A_*rEff/(6*sqr(Dc_));
 
-    return impulse{tc*F, tc};
+    return impulse{tc*F, tc, hardSphereLoad};
 }
 
 

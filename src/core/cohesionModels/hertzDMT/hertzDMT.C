@@ -50,11 +50,18 @@ Foam::cohesionModels::hertzDMT::hertzDMT
 Foam::scalar Foam::cohesionModels::hertzDMT::departure
 (
     const scalar v,
-    const scalar floor
+    const scalar floor,
+    scalar* duration
 ) const
 {
     const hertzForce contact(1, alpha());
-    return reducedContact<hertzForce>(contact).departure(v, floor);
+    return reducedContact<hertzForce>(contact).departure(v, floor, duration);
+}
+
+
+Foam::scalar Foam::cohesionModels::hertzDMT::dampingImpulse() const
+{
+    return hertzForce(1, alpha()).dampingImpulse();
 }
 
 

@@ -47,8 +47,11 @@ Description
       agglomerates; with agglomeration off it leaves with its normal
       approach unchanged.
     Oblique impacts take the normal outcome of the head-on one; the
-    tangential one follows the paper's friction law with the cohesive load
-    |Jn,a| + Jn,c (Eq. 7). tc = 0: the impulse is not a force over a time.
+    tangential one follows the paper's friction law (Eq. 7) on the resolved
+    contact's load, m* (1 + e_eff) u + 2 F t_c, the slider's of the soft
+    sphere (tabulatedContact); a pair that sticks slides never. With
+    frictionLoad hardSphere, on the cohesive load |Jn,a| + Jn,c instead.
+    tc = 0: the impulse is not a force over a time.
 
     The Tabor parameter mu = (r* w^2/(E*^2 Dc^3))^(1/3) of each pair type
     (effective radius) is logged when a type first collides, with a warning
@@ -67,6 +70,8 @@ Usage
         E       7e10;       // Young's modulus of the particles [Pa], [1e3, 1e13]
         nu      0.16;       // Poisson ratio [-], in (-1, 0.5)
         Dc      2e-10;      // surface separation at contact [m], [1e-11, 1e-8] (default)
+        attractionTail off; // Eq. 28's Hamaker tail outside contact (default off)
+        frictionLoad resolved; // resolved (default) | hardSphere: the friction's load
     }
     \endverbatim
     e of cohesiveHardSphereCoeffs (of walls, at a wall) must be in (0, 1]:
@@ -110,8 +115,16 @@ protected:
 
     // Protected Member Functions
 
-        //- The reduced contact's departure speed (hertzForce)
-        virtual scalar departure(const scalar v, const scalar floor) const;
+        //- The reduced contact's departure speed and duration (hertzForce)
+        virtual scalar departure
+        (
+            const scalar v,
+            const scalar floor,
+            scalar* duration = nullptr
+        ) const;
+
+        //- The damping's reduced net impulse over a contact (hertzForce)
+        virtual scalar dampingImpulse() const;
 
         //- Outside DMT's range: mu > maxDMTTabor
         virtual bool outsideTaborRange

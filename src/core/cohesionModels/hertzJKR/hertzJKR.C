@@ -46,11 +46,18 @@ Foam::cohesionModels::hertzJKR::hertzJKR
 Foam::scalar Foam::cohesionModels::hertzJKR::departure
 (
     const scalar v,
-    const scalar floor
+    const scalar floor,
+    scalar* duration
 ) const
 {
     const jkrForce contact(alpha());
-    return reducedContact<jkrForce>(contact).departure(v, floor);
+    return reducedContact<jkrForce>(contact).departure(v, floor, duration);
+}
+
+
+Foam::scalar Foam::cohesionModels::hertzJKR::dampingImpulse() const
+{
+    return jkrForce(alpha()).dampingImpulse();
 }
 
 

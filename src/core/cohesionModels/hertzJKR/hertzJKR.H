@@ -42,6 +42,10 @@ Description
     - v <= vc, it sticks: Jn,c = m* (1 + e) u (Jn = 0).
     At e = 1, e_eff = sqrt(1 - (vc/v)^2), vc^2 twice the neck's work over
     m* V^2. With A = 0 every pair departs at e times its approach.
+    The friction acts on the resolved contact's load (tabulatedContact),
+    the soft sphere's |F_ne + 2 F_c| over the contact: here the damping,
+    which holds the stretched neck, leaves J_d = -0.2132 alpha sqrt(6)
+    m* V to the repulsion.
 
 Usage
     In cohesiveHardSphereCoeffs, or its walls dictionary:
@@ -53,6 +57,8 @@ Usage
         E       7e10;       // Young's modulus of the particles [Pa], [1e3, 1e13]
         nu      0.16;       // Poisson ratio [-], in (-1, 0.5)
         Dc      2e-10;      // surface separation at contact [m], [1e-11, 1e-8] (default)
+        attractionTail off; // Eq. 28's Hamaker tail outside contact (default off)
+        frictionLoad resolved; // resolved (default) | hardSphere: the friction's load
     }
     \endverbatim
     e of cohesiveHardSphereCoeffs (of walls, at a wall) must be in (0, 1].
@@ -91,8 +97,16 @@ protected:
 
     // Protected Member Functions
 
-        //- The reduced contact's departure speed (jkrForce)
-        virtual scalar departure(const scalar v, const scalar floor) const;
+        //- The reduced contact's departure speed and duration (jkrForce)
+        virtual scalar departure
+        (
+            const scalar v,
+            const scalar floor,
+            scalar* duration = nullptr
+        ) const;
+
+        //- The damping's reduced net impulse over a contact (jkrForce)
+        virtual scalar dampingImpulse() const;
 
         //- Outside JKR's range: mu < minJKRTabor
         virtual bool outsideTaborRange

@@ -40,7 +40,7 @@ Foam::cohesionModel::impulse Foam::cohesionModels::noCohesion::Jnc
     const scalar
 ) const
 {
-    return impulse{0, 0};
+    return impulse{0, 0, hardSphereLoad};
 }
 
 

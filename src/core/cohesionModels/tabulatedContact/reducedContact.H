@@ -22,6 +22,8 @@ Description
       lowers: a bound on the square of the departure speed;
     - end(): the overlap at which the pair departs (0: Hertz and DMT; the
       neck's breaking point below 0: JKR).
+    The contact's duration, from first touch to departure, is the sum of
+    its steps: no extra equation.
     Near x = 0 and the end a contact's acceleration may be singular in its
     derivative (x^(1/4), the neck's sqrt): the first step is tiny, and a
     step moving out goes at most half the way left to the end.
@@ -121,14 +123,15 @@ class reducedContact
     }
 
     //- The speed at the end of the step from (x, u) that crosses it within
-    //  h (to xOver)
+    //  h (to xOver), and the size of the step that lands there
     scalar landingSpeed
     (
         const scalar x,
         const scalar u,
         const scalar h,
         const scalar xOver,
-        const scalar xScale
+        const scalar xScale,
+        scalar& landing
     ) const
     {
         // Newton on the step size, kept in the bracket [lo, hi]
@@ -146,6 +149,7 @@ class reducedContact
             const scalar newton = ue < 0 ? hh - (xe - xEnd)/ue : lo;
             hh = (lo < newton && newton < hi) ? newton : 0.5*(lo + hi);
         }
+        landing = hh;
         return ue;
     }
 
@@ -159,14 +163,20 @@ public:
 
     //- Departure speed of a contact that starts at approach speed v; 0 as
     //  soon as the energy shows that it will be below floor (floor 0: the
-    //  pair is bound and sticks)
-    scalar departure(const scalar v, const scalar floor = 0) const
+    //  pair is bound and sticks). With duration, its time in contact
+    //  there, if it departs
+    scalar departure
+    (
+        const scalar v,
+        const scalar floor = 0,
+        scalar* duration = nullptr
+    ) const
     {
         const scalar uScale = std::max(v, scalar(1));
         const scalar xScale = std::pow(uScale, 0.8);
         const scalar xEnd = force_.end();
 
-        scalar x = 0, u = v;
+        scalar x = 0, u = v, t = 0;
 
         // Start tiny, and let the step grow
         scalar h = 1e-10*xScale/uScale;
@@ -192,10 +202,18 @@ public:
             {
                 if (x5 - xEnd <= 0)
                 {
-                    return -landingSpeed(x, u, h, x5, xScale);
+                    scalar landing = 0;
+                    const scalar away =
+                        -landingSpeed(x, u, h, x5, xScale, landing);
+                    if (duration)
+                    {
+                        *duration = t + landing;
+                    }
+                    return away;
                 }
                 x = x5;
                 u = u5;
+                t += h;
                 ++stepi;
 
                 // Damping only removes energy

@@ -21,6 +21,12 @@ Description
       breaks where the overlap is least, s^3 = 1/6: x = -(1/2) 6^(-1/3),
       three times the breaking radius squared over r* (Johnson 1985).
 
+    Each gives dampingImpulse(): the damping's net impulse, repulsion
+    positive, over a whole contact from x = 0 to its end. The damping is a
+    function of x times x', so the impulse is an integral over x alone: 0
+    for a contact that ends where it began, negative (it holds the pair)
+    for JKR's, which ends stretched.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef reducedForces_H
@@ -63,6 +69,11 @@ struct hertzForce
     }
 
     scalar end() const
+    {
+        return 0;
+    }
+
+    scalar dampingImpulse() const
     {
         return 0;
     }
@@ -133,6 +144,17 @@ struct jkrForce
     scalar end() const
     {
         return xBreak;
+    }
+
+    //- alpha sqrt(6) int s dx from first touch, s^3 = 2/3, to the break,
+    //  with int s dx = int s (4 s^3 - 2/3) ds = 0.8 s^5 - s^2/3
+    scalar dampingImpulse() const
+    {
+        auto primitive = [](const scalar s)
+        {
+            return 0.8*std::pow(s, 5) - s*s/3;
+        };
+        return alpha6*(primitive(sBreak) - primitive(std::cbrt(2.0/3)));
     }
 };
 

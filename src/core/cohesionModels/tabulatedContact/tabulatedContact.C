@@ -18,6 +18,13 @@ License
 
 const Foam::scalar Foam::tabulatedContact::tableSpan = 1e4;
 
+const Foam::Enum<Foam::tabulatedContact::frictionLoadType>
+Foam::tabulatedContact::frictionLoadTypeNames
+({
+    {frictionLoadType::resolved, "resolved"},
+    {frictionLoadType::hardSphere, "hardSphere"},
+});
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -98,19 +105,23 @@ Foam::tabulatedContact::tabulatedContact
     e_(0),
     alpha_(0),
     attractionTail_(false),
+    frictionLoad_(frictionLoadType::resolved),
     noLoss_(false),
     vCrit_(0),
     dq_(0),
     eEff_(),
     slope_(),
     errorBound_(0),
+    duration_(),
+    durationSlope_(),
+    durationErrorBound_(0),
     reported_(),
     lastREff_(-1)
 {
     using namespace coeffReaders;
     const dictionary& dict = coeffDict();
 
-    checkKeys(dict, {"A", "E", "nu", "Dc", "attractionTail"});
+    checkKeys(dict, {"A", "E", "nu", "Dc", "attractionTail", "frictionLoad"});
 
     A_ = getScalar(dict, "A", hamakerRange());
     const scalar E = getScalar(dict, "E", youngsModulusRange());
@@ -118,6 +129,13 @@ Foam::tabulatedContact::tabulatedContact
     EEff_ = contactModulus(E, nu, particleMaterial);
     Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
     attractionTail_ = getSwitchOrDefault(dict, "attractionTail", false);
+    frictionLoad_ = getChoiceOrDefault
+    (
+        dict,
+        "frictionLoad",
+        frictionLoadTypeNames,
+        frictionLoadType::resolved
+    );
 
     // No finite damping gives e = 0
     e_ = getScalar(coeffs, "e", range{0, false, 1, true, false});
@@ -125,6 +143,41 @@ Foam::tabulatedContact::tabulatedContact
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::tabulatedContact::interpolate
+(
+    const scalarList& y,
+    const scalarList& dy,
+    const scalar t
+) const
+{
+    const label k = label(t);
+    const scalar s = t - k;
+    const scalar s2 = s*s;
+    const scalar s3 = s2*s;
+    return
+        (2*s3 - 3*s2 + 1)*y[k]
+      + (s3 - 2*s2 + s)*dq_*dy[k]
+      + (3*s2 - 2*s3)*y[k + 1]
+      + (s3 - s2)*dq_*dy[k + 1];
+}
+
+
+void Foam::tabulatedContact::innerSlopes
+(
+    const scalarList& y,
+    scalarList& dy
+) const
+{
+    dy.setSize(y.size());
+    for (label i = 1; i < nIntervals; ++i)
+    {
+        const scalar before = (y[i] - y[i - 1])/dq_;
+        const scalar after = (y[i + 1] - y[i])/dq_;
+        dy[i] = before*after > 0 ? 2*before*after/(before + after) : 0;
+    }
+}
+
 
 Foam::scalar Foam::tabulatedContact::eEffInterpolated
 (
@@ -143,17 +196,43 @@ Foam::scalar Foam::tabulatedContact::eEffInterpolated
           - (e_ - eEff_[nIntervals])*std::pow(tableSpan*vCrit_/v, 1.2);
     }
 
-    // Monotone cubic Hermite in q on the interval k, so that it never
-    // leaves [0, e_eff(1e4 vc)] < e
-    const label k = label(t);
-    const scalar s = t - k;
-    const scalar s2 = s*s;
-    const scalar s3 = s2*s;
+    // Monotone in q on the interval, so that it never leaves
+    // [0, e_eff(1e4 vc)] < e
+    return interpolate(eEff_, slope_, t);
+}
+
+
+Foam::scalar Foam::tabulatedContact::durationInterpolated
+(
+    const scalar v
+) const
+{
+    const scalar t = std::sqrt(std::log(v/vCrit_))/dq_;
+
+    if (t >= nIntervals)
+    {
+        // Hertz's duration with Tsuji's damping, v^(-1/5), the pull's
+        // share falling as v^(-6/5)
+        return duration_[nIntervals]*std::pow(tableSpan*vCrit_/v, 0.2);
+    }
+
+    return interpolate(duration_, durationSlope_, t);
+}
+
+
+Foam::scalar Foam::tabulatedContact::resolvedLoad
+(
+    const scalar mEff,
+    const scalar V,
+    const scalar v,
+    const scalar eEff
+) const
+{
+    // Net impulse (1 + e_eff) v less the damping's, plus twice the
+    // pull-off (the unit force) over the duration
     return
-        (2*s3 - 3*s2 + 1)*eEff_[k]
-      + (s3 - 2*s2 + s)*dq_*slope_[k]
-      + (3*s2 - 2*s3)*eEff_[k + 1]
-      + (s3 - s2)*dq_*slope_[k + 1];
+        mEff*V
+       *((1 + eEff)*v - dampingImpulse() + 2*durationInterpolated(v));
 }
 
 
@@ -204,6 +283,16 @@ void Foam::tabulatedContact::report
 
 
 
+Foam::scalar Foam::tabulatedContact::wellSpeed2
+(
+    const scalar mEff,
+    const scalar rEff
+) const
+{
+    return attractionTail_ ? 2*A_*rEff/(6*Dc_)/mEff : scalar(0);
+}
+
+
 Foam::scalar Foam::tabulatedContact::departureSpeed
 (
     const scalar mEff,
@@ -211,9 +300,7 @@ Foam::scalar Foam::tabulatedContact::departureSpeed
     const scalar u
 ) const
 {
-    // The tail's well: its depth over m*, 2 W/m* [m^2/s^2]
-    const scalar well =
-        attractionTail_ ? 2*A_*rEff/(6*Dc_)/mEff : scalar(0);
+    const scalar well = wellSpeed2(mEff, rEff);
     const scalar uc = well > 0 ? std::sqrt(sqr(u) + well) : u;
     const scalar v = uc/speedUnit(mEff, rEff);
     if (v <= vCrit_)
@@ -265,8 +352,14 @@ void Foam::tabulatedContact::tabulate
     if (noLoss_)
     {
         Info<< type() << ": " << why
-            << ": every pair departs at e times its approach, Jn,c = 0"
-            << endl;
+            << ": every pair departs at e times its approach, Jn,c = 0";
+        // Without adhesion the hard sphere's load is the resolved one
+        if (frictionLoad_ == frictionLoadType::resolved && A_ > 0)
+        {
+            Info<< "; frictionLoad resolved has no table here: the friction"
+                << " acts on the hard sphere's load, |Jn,a| + Jn,c";
+        }
+        Info<< endl;
         return;
     }
 
@@ -284,54 +377,67 @@ void Foam::tabulatedContact::tabulate
         }
     );
 
-    auto direct = [&](const scalar v)
+    // The effective restitution and the duration of a departing contact
+    auto direct = [&](const scalar v, scalar& duration)
     {
-        return departure(v, 0)/v;
+        return departure(v, 0, &duration)/v;
     };
 
     dq_ = std::sqrt(std::log(tableSpan))/nIntervals;
     eEff_.setSize(nIntervals + 1);
-    slope_.setSize(nIntervals + 1);
+    duration_.setSize(nIntervals + 1);
 
     eEff_[0] = 0;
     for (label i = 1; i <= nIntervals; ++i)
     {
-        eEff_[i] = direct(vCrit_*std::exp(sqr(i*dq_)));
+        eEff_[i] = direct(vCrit_*std::exp(sqr(i*dq_)), duration_[i]);
     }
 
-    // Fritsch-Butland slopes: a monotone interpolant of the monotone data
-    scalarList d(nIntervals);
-    forAll(d, i)
-    {
-        d[i] = (eEff_[i + 1] - eEff_[i])/dq_;
-    }
-    for (label i = 1; i < nIntervals; ++i)
-    {
-        slope_[i] =
-            d[i - 1]*d[i] > 0 ? 2*d[i - 1]*d[i]/(d[i - 1] + d[i]) : 0;
-    }
+    // The duration is finite at vc (the pair leaves against a finite pull)
+    // and smooth in q: quadratic extrapolation to the critical node, where
+    // the contact itself would not end
+    duration_[0] = 3*duration_[1] - 3*duration_[2] + duration_[3];
+
+    innerSlopes(eEff_, slope_);
+    innerSlopes(duration_, durationSlope_);
 
     // e_eff is odd in q (its square is smooth in q^2): the slope at zero of
     // the odd cubic through the first two nodes
-    slope_[0] = min(max((8*eEff_[1] - eEff_[2])/(6*dq_), 0.0), 3*d[0]);
+    const scalar first = (eEff_[1] - eEff_[0])/dq_;
+    slope_[0] = min(max((8*eEff_[1] - eEff_[2])/(6*dq_), 0.0), 3*first);
+    durationSlope_[0] =
+        (-3*duration_[0] + 4*duration_[1] - duration_[2])/(2*dq_);
 
-    // The tail's slope, so that the interpolant continues smoothly into it
+    // The tails' slopes, so that the interpolants continue smoothly into
+    // them: d/dq of v^(-6/5) and v^(-1/5) with v = vc exp(q^2)
     const scalar qEnd = nIntervals*dq_;
+    const scalar last = (eEff_[nIntervals] - eEff_[nIntervals - 1])/dq_;
     slope_[nIntervals] =
-        min(max(2.4*(e_ - eEff_[nIntervals])*qEnd, 0.0), 3*d[nIntervals - 1]);
+        min(max(2.4*(e_ - eEff_[nIntervals])*qEnd, 0.0), 3*last);
+    durationSlope_[nIntervals] = -0.4*qEnd*duration_[nIntervals];
 
-    // The error against direct integration at the table's midpoints (and
+    // The errors against direct integration at the table's midpoints (and
     // beyond it), which the log gives
     errorBound_ = 0;
+    durationErrorBound_ = 0;
+    auto measure = [&](const scalar v)
+    {
+        scalar duration = 0;
+        const scalar eEff = direct(v, duration);
+        errorBound_ = max(errorBound_, mag(eEffInterpolated(v) - eEff));
+        durationErrorBound_ = max
+        (
+            durationErrorBound_,
+            mag(durationInterpolated(v)/duration - 1)
+        );
+    };
     for (label i = 0; i < nIntervals; ++i)
     {
-        const scalar v = vCrit_*std::exp(sqr((i + 0.5)*dq_));
-        errorBound_ = max(errorBound_, mag(eEffInterpolated(v) - direct(v)));
+        measure(vCrit_*std::exp(sqr((i + 0.5)*dq_)));
     }
     for (const scalar beyond : {10.0, 100.0})
     {
-        const scalar v = beyond*tableSpan*vCrit_;
-        errorBound_ = max(errorBound_, mag(eEffInterpolated(v) - direct(v)));
+        measure(beyond*tableSpan*vCrit_);
     }
 
     Info<< type() << ": alpha = " << alpha_
@@ -340,7 +446,15 @@ void Foam::tabulatedContact::tabulate
         << "; critical reduced approach speed " << vCrit_
         << "; table of " << nIntervals + 1 << " speeds to " << tableSpan
         << " times it, interpolation error " << errorBound_
-        << " (largest at its midpoints)" << endl;
+        << " (largest at its midpoints); contact duration at vc "
+        << duration_[0] << ", relative error " << durationErrorBound_
+        << "; friction on the "
+        << (
+               frictionLoad_ == frictionLoadType::resolved
+             ? "resolved contact's load, m* (1 + e_eff) u + 2 F t_c - J_d"
+             : "hard sphere's load, |Jn,a| + Jn,c"
+           )
+        << endl;
 }
 
 
@@ -375,27 +489,53 @@ Foam::cohesionModel::impulse Foam::tabulatedContact::Jnc
 
     if (noLoss_)
     {
-        return impulse{0, 0};
+        return impulse{0, 0, hardSphereLoad};
     }
+
+    const bool resolved = frictionLoad_ == frictionLoadType::resolved;
+
+    // A pair that stays in contact bears the friction without end
+    const scalar stuck = resolved ? VGREAT : hardSphereLoad;
+
+    const scalar V = speedUnit(mEff, rEff);
 
     if (attractionTail_)
     {
         const scalar away = departureSpeed(mEff, rEff, nG0);
-        // Sticks (Jn = 0, and Eq. 20 holds by m* n.G0), or departs at the
-        // speed away from the well
-        return impulse{mEff*(away > 0 ? e_*nG0 - away : (1 + e_)*nG0), 0};
+        if (away == 0)
+        {
+            // Sticks: Jn = 0, and Eq. 20 holds by m* n.G0
+            return impulse{mEff*(1 + e_)*nG0, 0, stuck};
+        }
+        // Departs at the speed away from the well; the contact itself at
+        // the speed the well gave
+        const scalar v = std::sqrt(sqr(nG0) + wellSpeed2(mEff, rEff))/V;
+        return impulse
+        {
+            mEff*(e_*nG0 - away),
+            0,
+            resolved
+          ? resolvedLoad(mEff, V, v, eEffInterpolated(v))
+          : hardSphereLoad
+        };
     }
 
-    const scalar v = nG0/speedUnit(mEff, rEff);
+    const scalar v = nG0/V;
 
     if (v <= vCrit_)
     {
         // Sticks: Jn = 0, and Eq. 20 holds by m* n.G0
-        return impulse{mEff*(1 + e_)*nG0, 0};
+        return impulse{mEff*(1 + e_)*nG0, 0, stuck};
     }
 
     // Departs at e_eff n.G0, as resolved
-    return impulse{mEff*(e_ - eEffInterpolated(v))*nG0, 0};
+    const scalar eEff = eEffInterpolated(v);
+    return impulse
+    {
+        mEff*(e_ - eEff)*nG0,
+        0,
+        resolved ? resolvedLoad(mEff, V, v, eEff) : hardSphereLoad
+    };
 }
 
 

@@ -37,6 +37,19 @@ Description
     u_c = sqrt(u^2 + 2 W/m*) at contact and slows the departure from
     e_eff(u_c) u_c at contact to sqrt((e_eff u_c)^2 - 2 W/m*) away, or
     holds it where that is not positive.
+    The friction's load (frictionLoad resolved, the default) is the
+    resolved contact's: Coulomb's slider of the soft sphere (pairModel
+    hertzDMT, LAMMPS' granular) bears the repulsion plus the pull-off
+    force F, |F_ne + 2 F|, so over the contact of duration t_c it bears
+    m* (1 + e_eff) u + 2 F t_c - J_d (J_d the damping's net impulse, 0 for
+    DMT; the attraction tail acts apart, and bears none), and the
+    tangential impulse is at most f times that. t_c is tabulated beside
+    e_eff (in the contact's time unit, beyond the table as Hertz's
+    v^(-1/5)); a pair that sticks bears without end, and slides never.
+    frictionLoad hardSphere keeps the law's earlier load, Eq. 7's with
+    the cohesive impulse, |Jn,a| + Jn,c = m* (1 + 2e - e_eff) u, 2-3 times
+    smaller near the critical speed. A contact without a table (DMT at
+    e = 1) bears the hard sphere's load, and the log says so.
     tc = 0: the impulse is not a force over a time. Each pair type
     (effective radius) logs its Tabor parameter when it first collides,
     with a warning outside the law's range of it.
@@ -59,6 +72,7 @@ See also
 #include "scalarList.H"
 #include "HashSet.H"
 #include "OStringStream.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -74,6 +88,13 @@ class tabulatedContact
     public cohesionModel
 {
 public:
+
+    //- The load the friction acts against
+    enum class frictionLoadType { resolved, hardSphere };
+
+    //- Names of frictionLoadType
+    static const Enum<frictionLoadType> frictionLoadTypeNames;
+
 
     // Static data
 
@@ -106,6 +127,9 @@ private:
         //- The Hamaker attraction outside contact (off: none)
         bool attractionTail_;
 
+        //- The load the friction acts against
+        frictionLoadType frictionLoad_;
+
         //- Every pair departs at e times its approach (A = 0, or a law
         //  without hysteresis at e = 1)
         bool noLoss_;
@@ -125,6 +149,14 @@ private:
         //- Largest interpolation error measured at construction [-]
         scalar errorBound_;
 
+        //- Reduced contact duration at the table's speeds, and its
+        //  derivative in q there (empty without a resolved load)
+        scalarList duration_;
+        scalarList durationSlope_;
+
+        //- Largest relative interpolation error of the duration [-]
+        scalar durationErrorBound_;
+
         //- Quantised log(r*) of the pair types reported so far
         mutable labelHashSet reported_;
 
@@ -134,12 +166,43 @@ private:
 
     // Private Member Functions
 
+        //- Monotone cubic Hermite interpolation of the nodes y of slopes
+        //  dy at t intervals from the first (t < nIntervals)
+        scalar interpolate
+        (
+            const scalarList& y,
+            const scalarList& dy,
+            const scalar t
+        ) const;
+
+        //- Fritsch-Butland slopes of the nodes y at the inner nodes: a
+        //  monotone interpolant of monotone data; the end slopes are left
+        void innerSlopes(const scalarList& y, scalarList& dy) const;
+
         //- Effective restitution at reduced approach speed v > vCrit,
         //  interpolated
         scalar eEffInterpolated(const scalar v) const;
 
+        //- Reduced contact duration at reduced approach speed v > vCrit,
+        //  interpolated
+        scalar durationInterpolated(const scalar v) const;
+
+        //- The friction's load of a pair whose reduced approach speed at
+        //  contact v departs at e_eff: m* V times the reduced load
+        scalar resolvedLoad
+        (
+            const scalar mEff,
+            const scalar V,
+            const scalar v,
+            const scalar eEff
+        ) const;
+
         //- Log the Tabor parameter of a new pair type, once
         void report(const scalar mEff, const scalar rEff) const;
+
+        //- The tail's well: its depth W over m*, twice (0 without the
+        //  tail) [m^2/s^2]
+        scalar wellSpeed2(const scalar mEff, const scalar rEff) const;
 
         //- The normal departure speed of a pair approaching at u (0 where
         //  it sticks) [m/s]
@@ -159,9 +222,18 @@ protected:
     // Protected Member Functions
 
         //- The law's departure speed at reduced approach speed v, 0 once
-        //  below floor (reducedContact::departure)
-        virtual scalar departure(const scalar v, const scalar floor) const
-            = 0;
+        //  below floor, and with duration its reduced time in contact
+        //  (reducedContact::departure)
+        virtual scalar departure
+        (
+            const scalar v,
+            const scalar floor,
+            scalar* duration = nullptr
+        ) const = 0;
+
+        //- The damping's reduced net impulse over a whole contact
+        //  (dampingImpulse of reducedForces.H)
+        virtual scalar dampingImpulse() const = 0;
 
         //- Whether mu is outside the law's range of the Tabor parameter,
         //  and if so what to say of it
@@ -183,8 +255,8 @@ public:
 
     // Constructors
 
-        //- Read A, E, nu, Dc, attractionTail of <type>Coeffs and e of
-        //  coeffs
+        //- Read A, E, nu, Dc, attractionTail, frictionLoad of <type>Coeffs
+        //  and e of coeffs
         tabulatedContact
         (
             const dictionary& coeffs,
@@ -222,6 +294,12 @@ public:
         bool attractionTail() const
         {
             return attractionTail_;
+        }
+
+        //- The load the friction acts against
+        frictionLoadType frictionLoad() const
+        {
+            return frictionLoad_;
         }
 
         //- The model's normal restitution

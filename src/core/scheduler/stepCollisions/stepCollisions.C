@@ -88,6 +88,10 @@ void Foam::stepCollisions::collidePair(const event& ev)
     counts_.approachSpeed +=
         max((p1.U - p2.U) & cohesiveHardSphereLaw::normal(p1, p2), scalar(0));
     counts_.repeats += result.repeats;
+    if (result.belowCritical)
+    {
+        ++counts_.belowCritical;
+    }
 
     if (result.agglomerated)
     {

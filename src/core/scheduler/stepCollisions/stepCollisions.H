@@ -106,6 +106,10 @@ public:
             //- Sum of the collisions' normal approach speeds n.G0 [m/s]
             scalar approachSpeed = 0;
 
+            //- Collisions that came below the pair's critical sticking
+            //  speed (Eq. 20 held)
+            label belowCritical = 0;
+
             //- Pairs that overlapped where they started (the cloud's check
             //  before the events, initialOverlaps)
             label initialOverlaps = 0;

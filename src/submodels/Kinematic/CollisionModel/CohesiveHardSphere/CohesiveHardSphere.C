@@ -285,7 +285,7 @@ void Foam::CohesiveHardSphere<CloudType>::countersPhase
       : {&counts.collisions, &counts.bounces, &counts.agglomerations,
          &counts.repeats, &counts.wallCollisions, &counts.wallCaptures,
          &counts.wallRepeats, &counts.overlapping, &counts.capped,
-         &counts.initialOverlaps}
+         &counts.initialOverlaps, &counts.belowCritical}
     )
     {
         reduce(*count, sumOp<label>());

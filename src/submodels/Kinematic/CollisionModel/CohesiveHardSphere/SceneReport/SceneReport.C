@@ -289,6 +289,12 @@ Foam::dictionary Foam::SceneReport<CloudType>::measured() const
     }
     dict.add("meanFreeTime", freeTime);
     dict.add("meanApproachSpeed", approach);
+    dict.add("collisionsBelowCriticalSpeed", belowCritical_);
+    dict.add
+    (
+        "shareBelowCriticalSpeed",
+        collisions_ ? scalar(belowCritical_)/collisions_ : scalar(-1)
+    );
     dict.add("contactTime", contactTime);
     dict.add
     (
@@ -427,6 +433,7 @@ Foam::SceneReport<CloudType>::SceneReport
     capped_(0),
     initialOverlaps_(0),
     approachSpeed_(0),
+    belowCritical_(0),
     blockSteps_(0),
     blockCollisions_(0),
     blockTime_(0),
@@ -474,6 +481,7 @@ void Foam::SceneReport<CloudType>::step
     capped_ += counts.capped;
     initialOverlaps_ += counts.initialOverlaps;
     approachSpeed_ += counts.approachSpeed;
+    belowCritical_ += counts.belowCritical;
 
     if (!scene_.empty())
     {
@@ -528,6 +536,17 @@ void Foam::SceneReport<CloudType>::write
       : approach < vCrit
       ? "below the critical sticking speed: cohesion decides most collisions"
       : "above the critical sticking speed: the slower collisions stick"
+    );
+    const scalar slowShare = m.get<scalar>("shareBelowCriticalSpeed");
+    say
+    (
+        "share of collisions below the critical speed", slowShare, "",
+        !collisions_ ? "no collision yet (-1)"
+      : belowCritical_ == 0
+      ? "none slow enough to stick: no agglomerate forms (cohesion only"
+        " slows the rebounds)"
+      : "these stick (agglomerate, with agglomeration on): the share that"
+        " cohesion decides"
     );
     say
     (

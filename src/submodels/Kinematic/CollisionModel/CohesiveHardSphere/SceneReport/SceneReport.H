@@ -31,6 +31,9 @@ Description
       adhesion (Maugis, then JKR above 5), and it warns.
     As the run goes (the log at every write, and at the end):
     - collisions per particle per step and the mean free time;
+    - the share of collisions that came below their pair's critical
+      sticking speed (Eq. 20 held: they stick), against none, where no
+      agglomerate can form;
     - the mean normal approach speed, and the Hertz contact time at it (the
       particles' youngsModulus and poissonsRatio of the cloud's
       constantProperties) against the mean free time: a hard sphere's
@@ -149,6 +152,9 @@ private:
         label capped_;
         label initialOverlaps_;
         scalar approachSpeed_;
+
+        //- Collisions below the pair's critical sticking speed
+        label belowCritical_;
 
         //- The open block's steps, collisions, particle-seconds and
         //  approach speeds
