@@ -247,15 +247,15 @@ def collapsed_bed(tmp_path_factory):
 def test_inelastic_collapse_is_said_at_its_step(collapsed_bed):
     """The packed bed's first capped step is said at once ("From step N"),
     before the run's end, and recorded in the report (collapseStep); the
-    contact-time verdict holds too, within the same ten steps."""
+    contact-time verdict holds too, within the same fourteen steps."""
     g, measured, log = collapsed_bed
     step = int(measured["collapseStep"])
-    assert 1 <= step < 10 and measured["cappedContacts"] > 0
+    assert 1 <= step < 14 and measured["cappedContacts"] > 0
     text = " ".join(log.split())
     assert re.search(r"From step %d of this run \(t = \S+ s\) \d+ contacts were skipped in this "
                      r"step at the cap of 1000 collisions per particle and step: an inelastic "
                      r"collapse" % step, text), text[-3000:]
-    assert 1 <= measured["contactVerdictStep"] <= 10
+    assert 1 <= measured["contactVerdictStep"] <= 14
     assert text.index("From step %d" % step) < text.index("End")
 
 

@@ -16,11 +16,13 @@ from support.scenes import log_of, packed_bed, read_scene
 
 def test_collapse_verdict_on_two_ranks(tmp_path):
     """The packed bed split between the floor's processor and the lid's.
-    Its collapse starts at the step it starts serially; the decomposed
-    events order ties otherwise than serial, so the capped counts, and with
-    them the block of the contact-time verdict, may differ by a step (issue
-    25). onInvalidScene stop stops both ranks at the first verdict of the
-    same decomposition's warn run."""
+    Its collapse starts at the step it starts serially. Events at one time
+    go by key, so the split orders no tie otherwise (measured: the same
+    collisions as serial to the thirteenth step, 14 of 63 150 apart at the
+    fourteenth, where the spheres differ in round-off); the block
+    of the contact-time verdict may differ by a step. onInvalidScene stop
+    stops both ranks at the first verdict of the same decomposition's warn
+    run."""
     steps = {}
     for ranks in (1, 2):
         g = packed_bed(tmp_path / ("warn%d" % ranks))

@@ -20,16 +20,19 @@ from test_parallel import assert_same_state, final_state
 
 # ------------------------------------------------------------- rough walls
 
-def rough_wall_gas(directory, steps, dt):
+def rough_wall_gas(directory, steps, dt, first=None):
     """Six spheres of 10 um on both sides of x = L/2 (where simple (2 1 1)
     cuts the box), moving at 3 to 6 cm/s towards the walls at y = 0 and
     y = L (cyclic in x) at assorted angles, apart: rough (5 deg), adhesive,
     frictional walls; about the critical speed, so that some bounce and
     some are captured. They never meet: two held by a wall would make an
-    agglomerate whose centre of mass is less than its radius from it."""
+    agglomerate whose centre of mass is less than its radius from it.
+    first: another (x, y, Ux, Uy) of the first sphere."""
     spheres = [(-150e-6, 30e-6, 0.03, -0.04), (-60e-6, 20e-6, 0.02, -0.05),
                (80e-6, 25e-6, 0.01, -0.06), (160e-6, 40e-6, 0.03, -0.03),
                (-100e-6, -30e-6, 0.02, 0.05), (120e-6, -25e-6, -0.01, 0.04)]
+    if first is not None:
+        spheres[0] = first
     coeffs = copy.deepcopy(materials.PAPER_COEFFS)
     coeffs["walls"] = walls_with(roughness=5, seed="3")
     gas = hdg.make_case(str(directory), n=len(spheres), phi=0.002, u_scale=0.01, seed=1,
@@ -43,6 +46,36 @@ def rough_wall_gas(directory, steps, dt):
     U = np.column_stack([s[:, 2], s[:, 3], np.zeros(len(s))])
     hdg.write_cloud(gas["directory"], x, U, D, gas["density"])
     return gas
+
+
+def ends_by_key(gas):
+    """(origProc, origId) -> (x, y, Ux, Uy) of the parcels at the last write."""
+    c = readers.read_cloud(gas["directory"], readers.cloud_times(gas["directory"])[-1])
+    return {(int(p), int(i)): (*x[:2], *U[:2])
+            for p, i, x, U in zip(c["origProc"], c["origId"], c["positions"], c["U"])}
+
+
+def test_cloud_rough_wall_tilts_follow_from_the_particle_alone(tmp_path):
+    """A collision's tilts follow from the particle's key and its own
+    collisions alone (normalDeviates), not from one stream drawn in the
+    event order: when the first sphere no longer reaches a wall, the five
+    others end exactly where they did, serial and on two ranks; in the
+    stream of the event order its draws were gone and every later tilt
+    moved."""
+    steps, dt = 6, 0.5e-3
+    given = rough_wall_gas(tmp_path / "given", steps, dt)
+    hdg.run_case(given["directory"])
+    want = ends_by_key(given)
+    assert collisions_dat(given["directory"])["wallCollisions"] >= 6
+    for ranks in (1, 2):
+        away = rough_wall_gas(tmp_path / ("away%d" % ranks), steps, dt,
+                              first=(-150e-6, 30e-6, 0.0, 0.001))
+        hdg.run_case(away["directory"], ranks=ranks, n=(ranks, 1, 1))
+        got = ends_by_key(away)
+        first = min(want)
+        assert got[first] != want[first]
+        assert {k: v for k, v in got.items() if k != first} == \
+            {k: v for k, v in want.items() if k != first}
 
 
 def test_cloud_rough_walls_decomposed_as_serial(tmp_path):

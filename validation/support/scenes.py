@@ -21,11 +21,12 @@ def log_of(directory):
         return fh.read()
 
 
-def packed_bed(directory, action=None, steps=10):
+def packed_bed(directory, action=None, steps=14):
     """300 spheres at an area fraction of 0.4 between a floor and a lid,
     thrown onto the floor by a gravity of 1000 m/s^2 (ten steps of 20 us
     give each 0.2 m/s, 0.4 diameters a step), restitution 0.1 with the
-    floor and each other: the bed packs and collapses within the steps."""
+    floor and each other: the bed packs and collapses within the steps
+    (at the eleventh: the collisions double every step from the first)."""
     coeffs = dict(materials.PAPER_COEFFS, e=0.1, f=0.3, cohesion="none", agglomeration="off")
     coeffs["walls"] = {"e": 0.1, "f": 0.3, "cohesion": "none", "deposition": "off",
                        "roughness": 0.0}

@@ -524,3 +524,32 @@ def test_pair_left_approaching_collides_once():
               box=np.ones(3), periodic=(False,) * 3, walls=[])
     events = run_app(sc)["events"]
     assert sorted(ev["a"] // 2 for ev in events) == list(range(20))
+
+
+def test_cap_on_a_spheres_collisions_in_a_step():
+    """maxCollisionsPerStep: no sphere collides more often in the step, the
+    contacts it then skips are counted, and below the cap nothing changes
+    (the dense elastic gas, up to 10 collisions a sphere, capped at 3)."""
+    make, _ = SCENES["dense 2-D elastic gas"]
+    sc = make()
+    free = run_app(sc)
+    most = max(np.bincount([i for e in free["events"] for i in (e["a"], e["b"])]))
+    assert most > 3 and free["counts"]["capped"] == 0
+    same = run_app(dict(sc, coeffs=dict(sc["coeffs"], maxCollisionsPerStep=most)))
+    assert same["events"] == free["events"]
+    capped = run_app(dict(sc, coeffs=dict(sc["coeffs"], maxCollisionsPerStep=3)))
+    per_sphere = np.bincount([i for e in capped["events"] for i in (e["a"], e["b"])])
+    assert per_sphere.max() == 3 and capped["counts"]["capped"] > 0
+
+
+@pytest.mark.parametrize("value, words", [(0, "outside the allowed range [1, 1e+06]"),
+                                          (2.5, "is not a whole number")])
+def test_bad_cap_is_named(value, words):
+    sc = dict(coeffs=coefficients(maxCollisionsPerStep=value), deltaT=1e-4,
+              spheres=[dict(d=D, rho=RHO, x=np.zeros(3), U=np.zeros(3), omega=np.zeros(3),
+                            key=(0, 0))],
+              box=np.ones(3), periodic=(False,) * 3, walls=[])
+    with pytest.raises(cc.CalculatorError) as info:
+        run_app(sc)
+    msg = " ".join(info.value.stderr.split())
+    assert "keyword 'maxCollisionsPerStep'" in msg and words in msg, msg

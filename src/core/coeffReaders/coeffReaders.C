@@ -10,6 +10,8 @@ License
 #include "Switch.H"
 #include "OStringStream.H"
 
+#include <cmath>
+
 // * * * * * * * * * * * * * * * * Functions  * * * * * * * * * * * * * * * //
 
 bool Foam::coeffReaders::range::contains(const scalar x) const
@@ -81,6 +83,23 @@ namespace Foam
 namespace coeffReaders
 {
 
+//- Stop on the value of key, saying what is wrong with it
+static void badValue
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const std::string& why
+)
+{
+    FatalIOErrorInFunction(dict)
+        << "Bad value of keyword '" << key << "' in dictionary "
+        << dict.name() << ": " << key << " = " << value << " "
+        << why.c_str() << nl
+        << exit(FatalIOError);
+}
+
+
 static void checkInRange
 (
     const dictionary& dict,
@@ -91,11 +110,7 @@ static void checkInRange
 {
     if (!r.contains(value))
     {
-        FatalIOErrorInFunction(dict)
-            << "Bad value of keyword '" << key << "' in dictionary "
-            << dict.name() << ": " << key << " = " << value
-            << " is outside the allowed range " << r.str().c_str() << nl
-            << exit(FatalIOError);
+        badValue(dict, key, value, "is outside the allowed range " + r.str());
     }
 }
 
@@ -146,6 +161,23 @@ Foam::scalar Foam::coeffReaders::getScalarOrDefault
     const scalar value = dict.getOrDefault<scalar>(key, deflt, keyType::LITERAL);
     checkInRange(dict, key, value, r);
     return value;
+}
+
+
+Foam::label Foam::coeffReaders::getCountOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const range& r
+)
+{
+    const scalar value = getScalarOrDefault(dict, key, deflt, r);
+    if (value != std::round(value))
+    {
+        badValue(dict, key, value, "is not a whole number");
+    }
+    return label(value);
 }
 
 

@@ -90,6 +90,15 @@ scalar getScalarOrDefault
     const range& r
 );
 
+//- Optional whole-number keyword within the range (a fraction stops)
+label getCountOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const label deflt,
+    const range& r
+);
+
 //- Required on/off keyword (on/off, yes/no, true/false)
 bool getSwitch(const dictionary& dict, const word& key);
 

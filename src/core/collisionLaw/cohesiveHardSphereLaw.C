@@ -57,13 +57,15 @@ Foam::cohesiveHardSphereLaw::cohesiveHardSphereLaw(const dictionary& coeffs)
 {
     // Every law's Coeffs may stand by, only the selected one's is read;
     // walls is the wall law's (cohesiveHardSphereWallLaw), initialOverlaps,
-    // onInvalidScene and trackingBooks the cloud's (CohesiveHardSphere),
+    // onInvalidScene, trackingBooks and maxCollisionsPerStep the cloud's
+    // (CohesiveHardSphere),
     // the last three the collisions.dat writer's (functionObjects::writeFile)
     wordList allowed
     ({
         "e", "f", "tangentialCriterion", "agglomerateInertia",
         "agglomeration", "cohesion", "walls", "initialOverlaps",
-        "onInvalidScene", "trackingBooks", "writePrecision", "writeToFile",
+        "onInvalidScene", "trackingBooks", "maxCollisionsPerStep",
+        "writePrecision", "writeToFile",
         "useUserTime"
     });
     for (const word& law : cohesionModel::lawNames())

@@ -43,8 +43,9 @@ Description
     angle). The exchange is the smooth wall's along n'; a particle it leaves
     still approaching the real wall meets another virtual wall at once (up
     to maxVirtualContacts, then its approach is mirrored). The deviates come
-    from a seeded counter-based stream (normalDeviates) in the event order,
-    so that serial and decomposed runs draw the same.
+    from the caller's counter-based stream (normalDeviates): the scheduler
+    gives each collision its own, of the particle's key and collision, so
+    that serial and decomposed runs draw the same.
 
     The particle's own Young's modulus and Poisson ratio come from the
     cloud's constantProperties (youngsModulus, poissonsRatio); the wall's

@@ -11,6 +11,42 @@ License
 
 #include <cmath>
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- splitmix64's finaliser of h advanced by v: a 64-bit hash of the pair
+std::uint64_t mix(const std::uint64_t h, const std::int64_t v)
+{
+    std::uint64_t z = h + (std::uint64_t(v) + 1)*0x9E3779B97F4A7C15ull;
+    z = (z ^ (z >> 30))*0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27))*0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::normalDeviates::normalDeviates
+(
+    const label seed,
+    const labelPair& key,
+    const label step,
+    const label collision
+)
+:
+    seed_
+    (
+        mix(mix(mix(mix(std::uint64_t(seed), key.first()), key.second()), step),
+            collision)
+    ),
+    count_(0)
+{}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::normalDeviates::uniform()

@@ -9,16 +9,18 @@ Class
     Foam::normalDeviates
 
 Description
-    Standard normal deviates that follow from a seed and their index alone,
-    so that a run draws the same ones in serial, decomposed (where the
-    master draws them in the serial event order) and after a restart that
-    continues the count.
+    Standard normal deviates that follow from a seed and their index alone.
+    A collision's stream follows from the seed, the key of its sphere, the
+    step and the sphere's collisions before it in the step: a run draws the
+    same ones in serial, decomposed and after a restart (the step index
+    continues), whatever the order in which the step's collisions are
+    decided and whatever other spheres do.
 
 Usage
     \verbatim
-    normalDeviates deviates(seed, count);   // count: uniform ones drawn before
-    const scalar gamma = roughness*deviates.next();
-    const label drawn = deviates.count();   // kept for a restart
+    normalDeviates deviates(seed);                   // one stream of a seed
+    normalDeviates mine(seed, key, step, collision); // one collision's
+    const scalar gamma = roughness*mine.next();
     \endverbatim
 
 SourceFiles
@@ -34,6 +36,7 @@ See also
 
 #include "scalar.H"
 #include "label.H"
+#include "labelPair.H"
 
 #include <cstdint>
 
@@ -66,6 +69,17 @@ public:
             seed_(std::uint64_t(seed)),
             count_(count)
         {}
+
+        //- Construct the stream of one collision: of the seed, the key of
+        //  the sphere, the step's index and the sphere's collisions before
+        //  this one in the step
+        normalDeviates
+        (
+            const label seed,
+            const labelPair& key,
+            const label step,
+            const label collision
+        );
 
 
     // Member Functions

@@ -7,6 +7,28 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "stepCollisions.H"
+#include "coeffReaders.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::label Foam::stepCollisions::defaultMaxCollisionsPerStep = 1000;
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
+Foam::label Foam::stepCollisions::maxCollisionsPerStep
+(
+    const dictionary& coeffs
+)
+{
+    return coeffReaders::getCountOrDefault
+    (
+        coeffs,
+        "maxCollisionsPerStep",
+        defaultMaxCollisionsPerStep,
+        coeffReaders::closed(1, 1e6)
+    );
+}
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -15,13 +37,16 @@ Foam::stepCollisions::stepCollisions
     const cohesiveHardSphereLaw& law,
     const wallSource& source,
     const PtrList<cohesiveHardSphereWallLaw>& wallLaws,
-    normalDeviates* deviates
+    const label roughnessSeed,
+    const label maxCollisions
 )
 :
     stepPaths(source),
     law_(law),
     wallLaws_(wallLaws),
-    deviates_(deviates),
+    roughnessSeed_(roughnessSeed),
+    maxCollisions_(maxCollisions),
+    stepIndex_(0),
     log_(nullptr)
 {}
 
@@ -43,7 +68,7 @@ void Foam::stepCollisions::deposit
 
 bool Foam::stepCollisions::capped(const label a)
 {
-    if (nCollided_[a] >= maxCollisionsPerSphere)
+    if (nCollided_[a] >= maxCollisions_)
     {
         ++counts_.capped;
         return true;
@@ -60,8 +85,8 @@ void Foam::stepCollisions::collidePair(const event& ev)
 
     if
     (
-        nCollided_[a] >= maxCollisionsPerSphere
-     || nCollided_[b] >= maxCollisionsPerSphere
+        nCollided_[a] >= maxCollisions_
+     || nCollided_[b] >= maxCollisions_
     )
     {
         ++counts_.capped;
@@ -168,9 +193,14 @@ void Foam::stepCollisions::collideWall(const event& ev)
             source_.wallVelocity(ev.wall, p.x - ((p.x - wf.centre) & n)*n)
         );
         p.U -= Uw;
+        // A rough wall's tilts follow from this collision alone
+        normalDeviates deviates
+        (
+            roughnessSeed_, key_[a], stepIndex_, nCollided_[a]
+        );
         cohesiveHardSphereWallLaw::outcome result
         (
-            law.collide(p, n, deviates_)
+            law.collide(p, n, &deviates)
         );
         result.p.U += Uw;
         counts_.wallRepeats += result.repeats;
@@ -235,6 +265,7 @@ void Foam::stepCollisions::collideFixed(const event& ev)
 void Foam::stepCollisions::run
 (
     const scalar deltaT,
+    const label stepIndex,
     DynamicList<sphere>& start,
     DynamicList<labelPair>& keys,
     const UList<image>& images,
@@ -243,6 +274,7 @@ void Foam::stepCollisions::run
 )
 {
     counts_ = counts();
+    stepIndex_ = stepIndex;
     if (log_)
     {
         log_->events.clear();

@@ -35,8 +35,10 @@ Description
 
     Pairs that overlap when found are collided at once if approaching, and
     left to separate otherwise; likewise a sphere overlapping a wall. No
-    sphere collides more than maxCollisionsPerSphere times in a step: the
-    cap bounds the cost of an inelastic collapse and is counted.
+    sphere collides more than maxCollisionsPerStep times in a step (the
+    keyword of cohesiveHardSphereCoeffs): the cap bounds the cost of an
+    inelastic collapse, where persistent contacts would be collided without
+    end, and its skipped contacts are counted.
 
     For tests, logTo() records each step's collisions in order and the
     pairs the broad phase offers at the start (Test-stepCollisions); off by
@@ -134,10 +136,14 @@ public:
         };
 
 
-    // Static data
+    // Static Member Functions
 
-        //- Cap on the collisions of one sphere in one step
-        static const label maxCollisionsPerSphere = 1000;
+        //- The cap on the collisions of one sphere in one step: the
+        //  keyword maxCollisionsPerStep of coeffs, [1, 1e6], or its default
+        static label maxCollisionsPerStep(const dictionary& coeffs);
+
+        //- Its default
+        static const label defaultMaxCollisionsPerStep;
 
 
 private:
@@ -149,9 +155,14 @@ private:
         //- The wall laws the wall faces refer to
         const PtrList<cohesiveHardSphereWallLaw>& wallLaws_;
 
-        //- The rough walls' deviates, drawn in the event order (null
-        //  without rough walls)
-        normalDeviates* deviates_;
+        //- The seed of the rough walls' deviates
+        label roughnessSeed_;
+
+        //- Cap on the collisions of one sphere in one step
+        label maxCollisions_;
+
+        //- Index of the step being run
+        label stepIndex_;
 
         //- Counts of the step's events
         counts counts_;
@@ -180,20 +191,24 @@ public:
 
     // Constructors
 
-        //- Construct for a law, the walls and their laws; run() takes the
-        //  spheres of each step (the lists are kept for their storage)
+        //- Construct for a law, the walls, their laws, the seed of the
+        //  rough walls' deviates and the cap on a sphere's collisions in a
+        //  step; run() takes the spheres of each step (the lists are kept
+        //  for their storage)
         stepCollisions
         (
             const cohesiveHardSphereLaw& law,
             const wallSource& source,
             const PtrList<cohesiveHardSphereWallLaw>& wallLaws,
-            normalDeviates* deviates
+            const label roughnessSeed,
+            const label maxCollisions = defaultMaxCollisionsPerStep
         );
 
 
     // Member Functions
 
-        //- Process every contact of a step of length deltaT, for the
+        //- Process every contact of a step of length deltaT, the run's
+        //  step stepIndex (whose rough walls' deviates it keys), for the
         //  spheres at its start, their keys and the images of some of
         //  them. Takes the storage of
         //  start and keys in exchange for its own (their contents are then
@@ -201,6 +216,7 @@ public:
         void run
         (
             const scalar deltaT,
+            const label stepIndex,
             DynamicList<sphere>& start,
             DynamicList<labelPair>& keys,
             const UList<image>& images,

@@ -9,6 +9,10 @@ License
 #include "stepPaths.H"
 #include "clearWithRoom.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::labelPair Foam::stepPaths::noKey(-1, -1);
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::stepPaths::stepPaths(const wallSource& source)
@@ -136,6 +140,14 @@ void Foam::stepPaths::queuePair
     const scalar t
 )
 {
+    // From the smaller key's side: the same arithmetic whichever of the
+    // two looks (-shift is exact)
+    if (key_[b] < key_[i])
+    {
+        queuePair(b, i, -shift, t);
+        return;
+    }
+
     const sphere& si = spheres_[i];
     const sphere& sb = spheres_[b];
 
@@ -162,7 +174,14 @@ void Foam::stepPaths::queuePair
         return;
     }
 
-    queue_.push(event{t + tau, i, b, -1, -1, shift, version_[i], version_[b]});
+    queue_.push
+    (
+        event
+        {
+            t + tau, i, b, -1, -1, shift, version_[i], version_[b],
+            key_[i], key_[b]
+        }
+    );
 }
 
 
@@ -219,7 +238,10 @@ void Foam::stepPaths::queueWall
         return;
     }
 
-    queue_.push(event{t + tau, i, -1, w, -1, Zero, version_[i], -1});
+    queue_.push
+    (
+        event{t + tau, i, -1, w, -1, Zero, version_[i], -1, key_[i], noKey}
+    );
 }
 
 
@@ -242,7 +264,10 @@ void Foam::stepPaths::queueFixed
         return;
     }
 
-    queue_.push(event{t + tau, i, -1, -1, d, shift, version_[i], -1});
+    queue_.push
+    (
+        event{t + tau, i, -1, -1, d, shift, version_[i], -1, key_[i], noKey}
+    );
 }
 
 

@@ -22,8 +22,7 @@ Description
     Candidates come from a sweptBoxGrid of the boxes the spheres sweep in
     the step, in a frame that moves at their mean velocity, that of the
     previous step's spheres (spheres that travel together sweep short boxes
-    there; a contact is the same in any frame, and ties in time are broken
-    by index, so the outcome does not depend on the frame); a sphere whose
+    there; a contact is the same in any frame); a sphere whose
     path changes adds its new box, so a path bent by a collision meets
     every sphere it can reach.
 
@@ -49,6 +48,10 @@ Description
     origId); an agglomerate has the smallest key of its parents, and
     origin() names the given sphere of that key, so that the agglomerate
     is put into the cloud in one place whatever the order of the spheres.
+    The keys also make the step independent of that order (of the split
+    that gathered the spheres): a pair's contact is solved and collided
+    from the sphere of the smaller key, with the other at its shift, and
+    events at one time go in the order of their keys.
 
 SourceFiles
     stepPaths.C
@@ -108,8 +111,16 @@ public:
 
 protected:
 
+    // Protected static data
+
+        //- The key of no sphere: an event's keyB at a wall or a deposit
+        static const labelPair noKey;
+
+
     // Protected data types
 
+        //- A contact of sphere a: with sphere b, seen at its position +
+        //  shift (a pair has a the smaller key), a wall face or a deposit
         struct event
         {
             scalar time;
@@ -120,15 +131,20 @@ protected:
             vector shift;
             label versionA;
             label versionB;
+            labelPair keyA;
+            labelPair keyB;         // (-1 -1) for a wall or a deposit
 
-            //- Earliest first; ties by index, for reproducibility
+            //- Earliest first; ties by the spheres' keys, which no order
+            //  of the spheres changes, then by wall face and deposit
             bool operator>(const event& other) const
             {
                 if (time != other.time) return time > other.time;
-                if (a != other.a) return a > other.a;
-                if (b != other.b) return b > other.b;
+                if (keyA != other.keyA) return other.keyA < keyA;
+                if (keyB != other.keyB) return other.keyB < keyB;
                 if (wall != other.wall) return wall > other.wall;
-                return fixed > other.fixed;
+                if (fixed != other.fixed) return fixed > other.fixed;
+                if (a != other.a) return a > other.a;
+                return b > other.b;
             }
         };
 

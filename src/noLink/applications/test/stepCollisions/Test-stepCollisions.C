@@ -19,7 +19,8 @@ Description
     Input, an OpenFOAM dictionary file (SI units):
     \verbatim
     deltaT  1e-4;
-    cohesiveHardSphereCoeffs { e 0.9; f 0.15; ... }   // as in a cloud
+    cohesiveHardSphereCoeffs { e 0.9; f 0.15; ... }   // as in a cloud, with
+                                                      // maxCollisionsPerStep
     spheres
     (
         // at the start of the step; rho or m; key optional, (0 index)
@@ -203,7 +204,8 @@ int main(int argc, char *argv[])
     const scalar deltaT =
         coeffReaders::getScalar(dict, "deltaT", coeffReaders::above(0));
 
-    const cohesiveHardSphereLaw law(dict.subDict("cohesiveHardSphereCoeffs"));
+    const dictionary& coeffs = dict.subDict("cohesiveHardSphereCoeffs");
+    const cohesiveHardSphereLaw law(coeffs);
 
     const List<dictionary> sphereDicts(dict.lookup("spheres"));
     DynamicList<stepCollisions::sphere> spheres(sphereDicts.size());
@@ -250,10 +252,13 @@ int main(int argc, char *argv[])
     const label nGiven = spheres.size();
     const allWalls source(walls);
     const PtrList<cohesiveHardSphereWallLaw> noWallLaws;
-    stepCollisions step(law, source, noWallLaws, nullptr);
+    stepCollisions step
+    (
+        law, source, noWallLaws, 0, stepCollisions::maxCollisionsPerStep(coeffs)
+    );
     stepCollisions::stepLog log;
     step.logTo(&log);
-    step.run(deltaT, spheres, keys, images);
+    step.run(deltaT, 0, spheres, keys, images);
 
     label agglomerate = nGiven;
     for (const stepCollisions::eventRecord& ev : log.events)

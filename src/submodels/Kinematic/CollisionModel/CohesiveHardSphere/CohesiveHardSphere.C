@@ -47,6 +47,7 @@ Foam::CohesiveHardSphere<CloudType>::runStep(const scalar dt)
     step.run
     (
         dt,
+        this->owner().mesh().time().timeIndex(),
         spheres_.spheres,
         spheres_.keys,
         spheres_.images,
@@ -317,7 +318,6 @@ void Foam::CohesiveHardSphere<CloudType>::countersPhase
         {
             deposits_.writeProperties(*this);
         }
-        wallLaws_.writeProperties(*this);
     }
     gather_.markParticleIds();
 
@@ -375,7 +375,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
             law_,
             walls_,
             wallLaws_.laws(),
-            wallLaws_.deviates()
+            wallLaws_.roughnessSeed(),
+            stepCollisions::maxCollisionsPerStep(this->coeffDict())
         )
     );
 

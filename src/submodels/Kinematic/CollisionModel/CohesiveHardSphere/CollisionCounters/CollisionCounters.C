@@ -52,6 +52,7 @@ Foam::CollisionCounters<CloudType>::CollisionCounters
 :
     cloud_(cloud),
     walls_(walls),
+    maxCollisions_(stepCollisions::maxCollisionsPerStep(model.coeffDict())),
     collisions_(0),
     bounces_(0),
     agglomerations_(0),
@@ -136,7 +137,7 @@ void Foam::CollisionCounters<CloudType>::add
     {
         WarningInFunction
             << step.capped << " contacts not collided in this step: a"
-            << " particle reached " << stepCollisions::maxCollisionsPerSphere
+            << " particle reached " << maxCollisions_
             << " collisions in one step (inelastic collapse?)" << endl;
     }
 

@@ -59,6 +59,9 @@ class CollisionCounters
         //- The wall laws, which name the depositing patches
         const WallLaws<CloudType>& walls_;
 
+        //- maxCollisionsPerStep, the cap the log names
+        const label maxCollisions_;
+
         //- Cumulative counts
         label collisions_;
         label bounces_;

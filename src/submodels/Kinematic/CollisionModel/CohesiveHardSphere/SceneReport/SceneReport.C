@@ -364,7 +364,7 @@ void Foam::SceneReport<CloudType>::judge
         OStringStream why;
         why.precision(4);
         why << capped << " contacts were skipped in this step at the cap of "
-            << stepCollisions::maxCollisionsPerSphere << " collisions per"
+            << maxCollisions_ << " collisions per"
             << " particle and step: an inelastic collapse, persistent"
             << " contacts that the hard sphere collides without end";
         invalid(why.str(), file);
@@ -421,6 +421,7 @@ Foam::SceneReport<CloudType>::SceneReport
             invalidSceneAction::warn
         )
     ),
+    maxCollisions_(stepCollisions::maxCollisionsPerStep(coeffs)),
     scene_(),
     mEff_(0),
     rEff_(0),
@@ -571,7 +572,7 @@ void Foam::SceneReport<CloudType>::write
         {
             WarningInFunction
                 << capped_ << " contacts were skipped at the cap of "
-                << stepCollisions::maxCollisionsPerSphere << " collisions"
+                << maxCollisions_ << " collisions"
                 << " per particle and step: an inelastic collapse." << endl;
         }
         if (initialOverlaps_)

@@ -133,6 +133,9 @@ private:
         //- onInvalidScene
         const invalidSceneAction onInvalid_;
 
+        //- maxCollisionsPerStep, the cap the collapse's message names
+        const label maxCollisions_;
+
         //- The scene at the first step with particles
         dictionary scene_;
 

@@ -150,13 +150,7 @@ void Foam::WallLaws<CloudType>::read
     }
     if (rough)
     {
-        // The draws of the run this one continues
-        label draws = 0;
-        model.getModelProperty("roughnessDraws", draws);
-        deviates_.reset
-        (
-            new normalDeviates(walls->get<label>("seed", keyType::LITERAL), draws)
-        );
+        roughnessSeed_ = walls->get<label>("seed", keyType::LITERAL);
     }
 }
 
@@ -174,7 +168,7 @@ Foam::WallLaws<CloudType>::WallLaws
     cloud_(cloud),
     laws_(),
     patchLaw_(),
-    deviates_()
+    roughnessSeed_(0)
 {
     read(model, handOff);
 }
@@ -210,19 +204,6 @@ Foam::labelList Foam::WallLaws<CloudType>::wallPatches() const
         }
     }
     return labelList(walls);
-}
-
-
-template<class CloudType>
-void Foam::WallLaws<CloudType>::writeProperties(subModelBase& model) const
-{
-    if (deviates_.valid())
-    {
-        // The master drew them
-        label draws = deviates_->count();
-        Pstream::scatter(draws);
-        model.setModelProperty("roughnessDraws", draws);
-    }
 }
 
 

@@ -11,8 +11,9 @@ Class
 Description
     The wall laws of collisionModel cohesiveHardSphere: one
     cohesiveHardSphereWallLaw for the walls dictionary and one for each
-    per-patch override in use, the law of each wall patch, and the rough
-    walls' deviates (continued on restart from the draws so far).
+    per-patch override in use, the law of each wall patch, and the seed of
+    the rough walls' deviates (each collision's drawn from its own stream,
+    normalDeviates, so that a restart needs nothing kept).
 
     Without a walls dictionary there is no law: every wall is smooth and
     elastic, as the paper's. With one, patchInteractionModel
@@ -71,8 +72,8 @@ class WallLaws
         PtrList<cohesiveHardSphereWallLaw> laws_;
         labelList patchLaw_;
 
-        //- The rough walls' deviates (null without rough walls)
-        autoPtr<normalDeviates> deviates_;
+        //- The seed of the rough walls' deviates (0 without rough walls)
+        label roughnessSeed_;
 
 
     // Private Member Functions
@@ -112,10 +113,10 @@ public:
             return patchLaw_;
         }
 
-        //- The rough walls' deviates (null without rough walls)
-        normalDeviates* deviates()
+        //- The seed of the rough walls' deviates (0 without rough walls)
+        label roughnessSeed() const
         {
-            return deviates_.get();
+            return roughnessSeed_;
         }
 
         //- Wall patches whose law deposits
@@ -123,10 +124,6 @@ public:
 
         //- The wall patches
         labelList wallPatches() const;
-
-        //- Keep the deviates' draws in the model's properties (every
-        //  processor: the master's count)
-        void writeProperties(subModelBase& model) const;
 };
 
 
