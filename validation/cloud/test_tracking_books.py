@@ -6,21 +6,20 @@ that leaves through an outlet and one injected later keep them; one that a
 cloud function object removes (particleCollector, removeCollected) stops
 the run at the next step, named, unless trackingBooks is off.
 """
-import os
 import re
-import subprocess
 
 import pytest
 
 from cohesivehs import readers
 
-from support.walls import R1, books_case, collector, outlet
+from support.walls import R1, books_case, collector, outlet, run_allrun
 
 
-def run(case, solver="icoUncoupledKinematicParcelFoam"):
-    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
-    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
-    return proc.returncode, " ".join(open(os.path.join(case, "log." + solver)).read().split())
+def run(case):
+    """The case run by its Allrun: its exit status and the solver's log,
+    its whitespace collapsed."""
+    code, log = run_allrun(case)
+    return code, " ".join(log.split())
 
 
 def test_cloud_escapes_and_later_injections_keep_the_tracking_books(tmp_path):

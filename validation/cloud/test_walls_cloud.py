@@ -22,9 +22,9 @@ from cohesivehs import foamfile, materials, readers
 from cohesivehs.cases import gas as hdg
 
 from support.cloud import D, set_entry, spheres_of
-from support.walls import (DOWN, JNC, R1, SPINNING, WALLS, assert_deposit_run, collisions_dat,
+from support.walls import (DOWN, JNC, R1, WALLS, assert_deposit_run, collisions_dat,
                            deposit_gas, pair_coeffs, sliding_walls, spinning_wall_velocity,
-                           turntable_case, wall_case, walls_with)
+                           run_allrun, turntable_case, wall_case, walls_with)
 
 
 # ------------------------------------------------------------------- cloud
@@ -54,10 +54,8 @@ def assert_same_ends(ends, speed):
 
 
 def run_case(directory):
-    subprocess.run(["./Allclean"], cwd=directory, check=True, capture_output=True)
-    proc = subprocess.run(["./Allrun"], cwd=directory, capture_output=True, text=True)
-    log = open(os.path.join(directory, "log.icoUncoupledKinematicParcelFoam")).read()
-    assert proc.returncode == 0, log[-3000:]
+    code, log = run_allrun(directory)
+    assert code == 0, log[-3000:]
     return log
 
 
@@ -93,9 +91,7 @@ def test_cloud_wall_hit_is_independent_of_the_step(tmp_path, scene):
 def test_cloud_refuses_a_patch_interaction_of_its_own_law(tmp_path):
     case = wall_case(str(tmp_path / "std"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
                      interaction="standardWallInteraction")
-    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
-    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
-    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    log = " ".join(run_allrun(case)[1].split())
     assert "FOAM FATAL IO ERROR" in log
     assert "patchInteractionModel = standardWallInteraction" in log
     assert "use patchInteractionModel cohesiveHardSphere" in log
@@ -104,9 +100,7 @@ def test_cloud_refuses_a_patch_interaction_of_its_own_law(tmp_path):
 def test_cloud_refuses_an_override_of_no_wall_patch(tmp_path):
     case = wall_case(str(tmp_path / "typo"), (0.1, -0.3), 1e-4, 1e-5, 1e-4,
                      walls=walls_with(patches={"wals": {"e": 0.5}}))
-    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
-    subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
-    log = " ".join(open(os.path.join(case, "log.icoUncoupledKinematicParcelFoam")).read().split())
+    log = " ".join(run_allrun(case)[1].split())
     assert "Bad entry 'wals'" in log and "the wall patches are" in log
 
 
@@ -344,10 +338,8 @@ def test_cloud_walls_it_cannot_follow_stop_at_the_start(tmp_path, what):
                      "solidBodyMotionFunction linearMotion;\nvelocity        (0.01 0 0);\n")
         set_entry(os.path.join(case, "system", "controlDict"), "application",
                   "icoUncoupledKinematicParcelDyMFoam")
-    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
-    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
     solver = "icoUncoupledKinematicParcel%sFoam" % ("DyM" if what == "moving mesh" else "")
-    log = " ".join(open(os.path.join(case, "log." + solver)).read().split())
+    log = " ".join(run_allrun(case, solver)[1].split())
     assert "FOAM FATAL ERROR" in log, log[-3000:]
     expected = {"not rigid": "The wall of patch walls moves (U on it) at velocities along its "
                              "faces that are not one rigid motion: they depart by up to",

@@ -273,3 +273,12 @@ def restore0(case):
     by hand (cases.gas.run_case, decomposed)."""
     subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
     shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+
+
+def run_allrun(case, solver="icoUncoupledKinematicParcelFoam"):
+    """./Allclean, then ./Allrun, in a tutorial copy: (its exit status, the
+    solver's log)."""
+    subprocess.run(["./Allclean"], cwd=case, check=True, capture_output=True)
+    proc = subprocess.run(["./Allrun"], cwd=case, capture_output=True, text=True)
+    with open(os.path.join(case, "log." + solver)) as fh:
+        return proc.returncode, fh.read()

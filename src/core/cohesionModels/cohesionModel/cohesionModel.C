@@ -88,6 +88,24 @@ Foam::scalar Foam::cohesionModel::contactModulus
 }
 
 
+Foam::cohesionModel::hamakerCoeffs Foam::cohesionModel::readHamaker
+(
+    const dictionary* particleMaterial
+) const
+{
+    using namespace coeffReaders;
+    const dictionary& dict = coeffDict();
+
+    hamakerCoeffs h;
+    h.A = getScalar(dict, "A", hamakerRange());
+    const scalar E = getScalar(dict, "E", youngsModulusRange());
+    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
+    h.EEff = contactModulus(E, nu, particleMaterial);
+    h.Dc = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
+    return h;
+}
+
+
 Foam::scalar Foam::cohesionModel::hamakerTabor
 (
     const scalar A,

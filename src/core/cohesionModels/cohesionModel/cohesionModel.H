@@ -147,6 +147,21 @@ public:
     //- Runtime type information
     TypeName("cohesionModel");
 
+    //- The coefficients of a Hamaker adhesion, as its law's <law>Coeffs
+    //  gives them
+    struct hamakerCoeffs
+    {
+        //- Hamaker constant [J]
+        scalar A;
+
+        //- Effective Young's modulus of the contact [Pa] (contactModulus)
+        scalar EEff;
+
+        //- Surface separation at contact [m]
+        scalar Dc;
+    };
+
+
     //- Declare runtime constructor selection table
     declareRunTimeSelectionTable
     (
@@ -204,6 +219,10 @@ public:
 
         //- Names of the laws that can be selected
         static wordList lawNames();
+
+        //- A, E and nu (to E*, with particleMaterial: contactModulus) and
+        //  Dc (default 0.2 nm, Israelachvili's) of coeffDict(), checked
+        hamakerCoeffs readHamaker(const dictionary* particleMaterial) const;
 
         //- Effective Young's modulus of two spheres of one material,
         //  E* = [2 (1 - nu^2)/E]^-1 [Pa]

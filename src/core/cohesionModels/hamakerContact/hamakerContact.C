@@ -42,13 +42,12 @@ Foam::cohesionModels::hamakerContact::hamakerContact
 
     checkKeys(dict, {"A", "E", "nu", "Dc", "Ct"});
 
-    A_ = getScalar(dict, "A", hamakerRange());
-    const scalar E = getScalar(dict, "E", youngsModulusRange());
-    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
-    EEff_ = contactModulus(E, nu, particleMaterial);
+    const hamakerCoeffs h(readHamaker(particleMaterial));
+    A_ = h.A;
+    EEff_ = h.EEff;
+    Dc_ = h.Dc;
 
-    // The paper fixes these two: 0.2 nm (Israelachvili) and 1.43
-    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
+    // The paper fixes it, and Dc's 0.2 nm: 1.43
     Ct_ = getScalarOrDefault(dict, "Ct", 1.43, closed(1e-2, 1e2));
 }
 

@@ -123,11 +123,10 @@ Foam::tabulatedContact::tabulatedContact
 
     checkKeys(dict, {"A", "E", "nu", "Dc", "attractionTail", "frictionLoad"});
 
-    A_ = getScalar(dict, "A", hamakerRange());
-    const scalar E = getScalar(dict, "E", youngsModulusRange());
-    const scalar nu = getScalar(dict, "nu", open(-1, 0.5));
-    EEff_ = contactModulus(E, nu, particleMaterial);
-    Dc_ = getScalarOrDefault(dict, "Dc", 2e-10, contactSeparationRange());
+    const hamakerCoeffs h(readHamaker(particleMaterial));
+    A_ = h.A;
+    EEff_ = h.EEff;
+    Dc_ = h.Dc;
     attractionTail_ = getSwitchOrDefault(dict, "attractionTail", false);
     frictionLoad_ = getChoiceOrDefault
     (
