@@ -78,6 +78,31 @@ def test_cloud_rough_wall_tilts_follow_from_the_particle_alone(tmp_path):
             {k: v for k, v in want.items() if k != first}
 
 
+def test_cloud_rough_walls_restart_as_unbroken(tmp_path):
+    """The tilts need nothing kept over a restart: a collision's stream is
+    keyed by the step's index, which the restart continues. Six steps
+    unbroken against one and five more from the write at the first
+    (startFrom latestTime; the walls are met from the second step on),
+    serial and on two ranks: the same ends and the same cumulative wall
+    collisions and captures."""
+    steps, dt = 6, 0.5e-3
+    whole = rough_wall_gas(tmp_path / "whole", steps, dt)
+    hdg.run_case(whole["directory"])
+    want = collisions_dat(whole["directory"])
+    for ranks in (1, 2):
+        broken = rough_wall_gas(tmp_path / ("broken%d" % ranks), steps, dt)
+        control = os.path.join(broken["directory"], "system", "controlDict")
+        set_entry(control, "endTime", repr(dt))
+        hdg.run_case(broken["directory"], ranks=ranks, n=(ranks, 1, 1))
+        set_entry(control, "endTime", repr(steps * dt))
+        set_entry(control, "startFrom", "latestTime")
+        hdg.run_case(broken["directory"], ranks=ranks, n=(ranks, 1, 1))
+        assert_same_state(final_state(whole), final_state(broken), whole["L"])
+        got = collisions_dat(broken["directory"])
+        assert [got[k] for k in ("wallCollisions", "wallCaptures")] == \
+            [want[k] for k in ("wallCollisions", "wallCaptures")]
+
+
 def test_cloud_rough_walls_decomposed_as_serial(tmp_path):
     """The rough walls draw the same tilts decomposed as in serial (the
     master draws them in the serial event order): the final spheres equal
