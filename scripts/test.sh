@@ -2,7 +2,7 @@
 # The project's tests: set up and build if needed (scripts/setup.sh), then
 # run the pytest suite under validation/ in the project's environment.
 # Extra arguments go to pytest. The tiers are folders, each marked by
-# validation/conftest.py: -m fast (validation/unit, about a minute), -m cloud
+# validation/conftest.py: -m fast (validation/unit, 2 to 3 minutes), -m cloud
 # (validation/cloud, serial OpenFOAM runs), -m mpi (validation/parallel,
 # decomposed runs); -m "not mpi" where mpirun cannot run. The script's exit
 # status is pytest's, 5 (no test collected, e.g. a -m or -k that selects
