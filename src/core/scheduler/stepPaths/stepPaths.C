@@ -9,9 +9,32 @@ License
 #include "stepPaths.H"
 #include "clearWithRoom.H"
 
-// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+#include <cstdint>
+#include <cstring>
 
-const Foam::labelPair Foam::stepPaths::noKey(-1, -1);
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- A key of a point's bits (splitmix64's mixing), which the numbering of
+//  faces and deposits (that a split changes) does not change
+Foam::labelPair pointKey(const Foam::point& p)
+{
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (Foam::direction k = 0; k < 3; ++k)
+    {
+        // -0 and +0 alike
+        const double c = p[k] + 0.0;
+        std::uint64_t bits;
+        std::memcpy(&bits, &c, sizeof bits);
+        h = (h ^ bits)*0xBF58476D1CE4E5B9ull;
+        h ^= h >> 31;
+    }
+    return Foam::labelPair(Foam::label(h >> 33), Foam::label(h & 0x7fffffffull));
+}
+
+} // End anonymous namespace
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -240,7 +263,11 @@ void Foam::stepPaths::queueWall
 
     queue_.push
     (
-        event{t + tau, i, -1, w, -1, Zero, version_[i], -1, key_[i], noKey}
+        event
+        {
+            t + tau, i, -1, w, -1, Zero, version_[i], -1, key_[i],
+            pointKey(wf.centre)
+        }
     );
 }
 
@@ -266,7 +293,11 @@ void Foam::stepPaths::queueFixed
 
     queue_.push
     (
-        event{t + tau, i, -1, -1, d, shift, version_[i], -1, key_[i], noKey}
+        event
+        {
+            t + tau, i, -1, -1, d, shift, version_[i], -1, key_[i],
+            pointKey(sd.x)
+        }
     );
 }
 

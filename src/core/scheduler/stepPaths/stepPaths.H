@@ -51,7 +51,8 @@ Description
     The keys also make the step independent of that order (of the split
     that gathered the spheres): a pair's contact is solved and collided
     from the sphere of the smaller key, with the other at its shift, and
-    events at one time go in the order of their keys.
+    events at one time go in the order of their keys (a wall face's or a
+    deposit's: a key of its centre, which no numbering of faces changes).
 
 SourceFiles
     stepPaths.C
@@ -111,12 +112,6 @@ public:
 
 protected:
 
-    // Protected static data
-
-        //- The key of no sphere: an event's keyB at a wall or a deposit
-        static const labelPair noKey;
-
-
     // Protected data types
 
         //- A contact of sphere a: with sphere b, seen at its position +
@@ -132,10 +127,10 @@ protected:
             label versionA;
             label versionB;
             labelPair keyA;
-            labelPair keyB;         // (-1 -1) for a wall or a deposit
+            labelPair keyB;         // of the face's or deposit's centre
 
-            //- Earliest first; ties by the spheres' keys, which no order
-            //  of the spheres changes, then by wall face and deposit
+            //- Earliest first; ties by the keys, which no order of the
+            //  spheres, faces or deposits changes
             bool operator>(const event& other) const
             {
                 if (time != other.time) return time > other.time;
