@@ -178,12 +178,26 @@ void Foam::tabulatedContact::innerSlopes
 }
 
 
-Foam::scalar Foam::tabulatedContact::eEffInterpolated
+Foam::tabulatedContact::contact Foam::tabulatedContact::contactAt
 (
     const scalar v
 ) const
 {
-    const scalar t = std::sqrt(std::log(v/vCrit_))/dq_;
+    contact c;
+    c.v = v;
+    c.t = std::sqrt(std::log(v/vCrit_))/dq_;
+    c.eEff = eEffInterpolated(c);
+    return c;
+}
+
+
+Foam::scalar Foam::tabulatedContact::eEffInterpolated
+(
+    const contact& c
+) const
+{
+    const scalar v = c.v;
+    const scalar t = c.t;
 
     if (t >= nIntervals)
     {
@@ -203,19 +217,17 @@ Foam::scalar Foam::tabulatedContact::eEffInterpolated
 
 Foam::scalar Foam::tabulatedContact::durationInterpolated
 (
-    const scalar v
+    const contact& c
 ) const
 {
-    const scalar t = std::sqrt(std::log(v/vCrit_))/dq_;
-
-    if (t >= nIntervals)
+    if (c.t >= nIntervals)
     {
         // Hertz's duration with Tsuji's damping, v^(-1/5), the pull's
         // share falling as v^(-6/5)
-        return duration_[nIntervals]*std::pow(tableSpan*vCrit_/v, 0.2);
+        return duration_[nIntervals]*std::pow(tableSpan*vCrit_/c.v, 0.2);
     }
 
-    return interpolate(duration_, durationSlope_, t);
+    return interpolate(duration_, durationSlope_, c.t);
 }
 
 
@@ -223,15 +235,14 @@ Foam::scalar Foam::tabulatedContact::resolvedLoad
 (
     const scalar mEff,
     const scalar V,
-    const scalar v,
-    const scalar eEff
+    const contact& c
 ) const
 {
     // Net impulse (1 + e_eff) v less the damping's, plus twice the
     // pull-off (the unit force) over the duration
     return
         mEff*V
-       *((1 + eEff)*v - dampingImpulse() + 2*durationInterpolated(v));
+       *((1 + c.eEff)*c.v - dampingImpulse() + 2*durationInterpolated(c));
 }
 
 
@@ -296,7 +307,8 @@ Foam::scalar Foam::tabulatedContact::departureSpeed
 (
     const scalar mEff,
     const scalar rEff,
-    const scalar u
+    const scalar u,
+    contact* at
 ) const
 {
     const scalar well = wellSpeed2(mEff, rEff);
@@ -306,7 +318,12 @@ Foam::scalar Foam::tabulatedContact::departureSpeed
     {
         return 0;
     }
-    const scalar away = sqr(eEffInterpolated(v)*uc) - well;
+    const contact c(contactAt(v));
+    if (at)
+    {
+        *at = c;
+    }
+    const scalar away = sqr(c.eEff*uc) - well;
     return away > 0 ? std::sqrt(away) : scalar(0);
 }
 
@@ -423,11 +440,12 @@ void Foam::tabulatedContact::tabulate
     {
         scalar duration = 0;
         const scalar eEff = direct(v, duration);
-        errorBound_ = max(errorBound_, mag(eEffInterpolated(v) - eEff));
+        const contact c(contactAt(v));
+        errorBound_ = max(errorBound_, mag(c.eEff - eEff));
         durationErrorBound_ = max
         (
             durationErrorBound_,
-            mag(durationInterpolated(v)/duration - 1)
+            mag(durationInterpolated(c)/duration - 1)
         );
     };
     for (label i = 0; i < nIntervals; ++i)
@@ -500,22 +518,20 @@ Foam::cohesionModel::impulse Foam::tabulatedContact::Jnc
 
     if (attractionTail_)
     {
-        const scalar away = departureSpeed(mEff, rEff, nG0);
+        // The contact, at the speed the well gave
+        contact c;
+        const scalar away = departureSpeed(mEff, rEff, nG0, &c);
         if (away == 0)
         {
             // Sticks: Jn = 0, and Eq. 20 holds by m* n.G0
             return impulse{mEff*(1 + e_)*nG0, 0, stuck};
         }
-        // Departs at the speed away from the well; the contact itself at
-        // the speed the well gave
-        const scalar v = std::sqrt(sqr(nG0) + wellSpeed2(mEff, rEff))/V;
+        // Departs at the speed away from the well
         return impulse
         {
             mEff*(e_*nG0 - away),
             0,
-            resolved
-          ? resolvedLoad(mEff, V, v, eEffInterpolated(v))
-          : hardSphereLoad
+            resolved ? resolvedLoad(mEff, V, c) : hardSphereLoad
         };
     }
 
@@ -528,12 +544,12 @@ Foam::cohesionModel::impulse Foam::tabulatedContact::Jnc
     }
 
     // Departs at e_eff n.G0, as resolved
-    const scalar eEff = eEffInterpolated(v);
+    const contact c(contactAt(v));
     return impulse
     {
-        mEff*(e_ - eEff)*nG0,
+        mEff*(e_ - c.eEff)*nG0,
         0,
-        resolved ? resolvedLoad(mEff, V, v, eEff) : hardSphereLoad
+        resolved ? resolvedLoad(mEff, V, c) : hardSphereLoad
     };
 }
 

@@ -179,22 +179,33 @@ private:
         //  monotone interpolant of monotone data; the end slopes are left
         void innerSlopes(const scalarList& y, scalarList& dy) const;
 
-        //- Effective restitution at reduced approach speed v > vCrit,
-        //  interpolated
-        scalar eEffInterpolated(const scalar v) const;
+        //- A contact that departs: its reduced approach speed v > vCrit,
+        //  its place t in the table (intervals from vCrit, in q), and its
+        //  effective restitution there
+        struct contact
+        {
+            scalar v;
+            scalar t;
+            scalar eEff;
+        };
 
-        //- Reduced contact duration at reduced approach speed v > vCrit,
-        //  interpolated
-        scalar durationInterpolated(const scalar v) const;
+        //- The contact at reduced approach speed v > vCrit: its place in
+        //  the table found once, for its e_eff and its duration
+        contact contactAt(const scalar v) const;
 
-        //- The friction's load of a pair whose reduced approach speed at
-        //  contact v departs at e_eff: m* V times the reduced load
+        //- Effective restitution of the contact, interpolated (its eEff
+        //  need not be set)
+        scalar eEffInterpolated(const contact& c) const;
+
+        //- Reduced duration of the contact, interpolated
+        scalar durationInterpolated(const contact& c) const;
+
+        //- The friction's load of the contact: m* V times the reduced load
         scalar resolvedLoad
         (
             const scalar mEff,
             const scalar V,
-            const scalar v,
-            const scalar eEff
+            const contact& c
         ) const;
 
         //- Log the Tabor parameter of a new pair type, once
@@ -205,12 +216,14 @@ private:
         scalar wellSpeed2(const scalar mEff, const scalar rEff) const;
 
         //- The normal departure speed of a pair approaching at u (0 where
-        //  it sticks) [m/s]
+        //  it sticks) [m/s]; at: where it departs from contact, the
+        //  contact
         scalar departureSpeed
         (
             const scalar mEff,
             const scalar rEff,
-            const scalar u
+            const scalar u,
+            contact* at = nullptr
         ) const;
 
         //- The largest normal approach speed at which a pair sticks [m/s]

@@ -347,6 +347,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
 :
     CollisionModel<CloudType>(dict, owner, typeName),
     law_(this->coeffDict()),
+    maxCollisions_(stepCollisions::maxCollisionsPerStep(this->coeffDict())),
     initialOverlaps_(this->coeffDict(), owner.name()),
     handOff_(dynamic_cast<wallInteraction*>(&owner.patchInteraction())),
     wallLaws_(*this, owner, handOff_ != nullptr),
@@ -363,8 +364,8 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
     deposits_(*this, owner),
     books_(owner),
     trackingBooks_(owner, handOff_, this->coeffDict()),
-    counters_(*this, owner, wallLaws_),
-    scene_(owner, law_, this->coeffDict())
+    counters_(*this, owner, wallLaws_, maxCollisions_),
+    scene_(owner, law_, this->coeffDict(), maxCollisions_)
 {
     checkCase();
 
@@ -376,7 +377,7 @@ Foam::CohesiveHardSphere<CloudType>::CohesiveHardSphere
             walls_,
             wallLaws_.laws(),
             wallLaws_.roughnessSeed(),
-            stepCollisions::maxCollisionsPerStep(this->coeffDict())
+            maxCollisions_
         )
     );
 

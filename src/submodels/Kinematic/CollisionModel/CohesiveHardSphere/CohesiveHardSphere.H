@@ -167,6 +167,10 @@ private:
         //- The collision law
         const cohesiveHardSphereLaw law_;
 
+        //- maxCollisionsPerStep: the cap on a particle's collisions in a
+        //  step, which the events apply and the counters and report name
+        const label maxCollisions_;
+
         //- What to do with particles that overlap where they start
         const initialOverlapHandling initialOverlaps_;
 

@@ -47,12 +47,13 @@ Foam::CollisionCounters<CloudType>::CollisionCounters
 (
     const subModelBase& model,
     const CloudType& cloud,
-    const WallLaws<CloudType>& walls
+    const WallLaws<CloudType>& walls,
+    const label maxCollisions
 )
 :
     cloud_(cloud),
     walls_(walls),
-    maxCollisions_(stepCollisions::maxCollisionsPerStep(model.coeffDict())),
+    maxCollisions_(maxCollisions),
     collisions_(0),
     bounces_(0),
     agglomerations_(0),

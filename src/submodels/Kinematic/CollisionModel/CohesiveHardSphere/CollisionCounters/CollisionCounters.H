@@ -59,7 +59,8 @@ class CollisionCounters
         //- The wall laws, which name the depositing patches
         const WallLaws<CloudType>& walls_;
 
-        //- maxCollisionsPerStep, the cap the log names
+        //- The cap on a particle's collisions in a step, which the log
+        //  names
         const label maxCollisions_;
 
         //- Cumulative counts
@@ -88,12 +89,13 @@ public:
     // Constructors
 
         //- Construct with the counts of the run this one continues, and
-        //  the file's header
+        //  the file's header; maxCollisions: the cap the log names
         CollisionCounters
         (
             const subModelBase& model,
             const CloudType& cloud,
-            const WallLaws<CloudType>& walls
+            const WallLaws<CloudType>& walls,
+            const label maxCollisions
         );
 
         //- No copy construct

@@ -406,7 +406,8 @@ Foam::SceneReport<CloudType>::SceneReport
 (
     const CloudType& cloud,
     const cohesiveHardSphereLaw& law,
-    const dictionary& coeffs
+    const dictionary& coeffs,
+    const label maxCollisions
 )
 :
     cloud_(cloud),
@@ -421,7 +422,7 @@ Foam::SceneReport<CloudType>::SceneReport
             invalidSceneAction::warn
         )
     ),
-    maxCollisions_(stepCollisions::maxCollisionsPerStep(coeffs)),
+    maxCollisions_(maxCollisions),
     scene_(),
     mEff_(0),
     rEff_(0),

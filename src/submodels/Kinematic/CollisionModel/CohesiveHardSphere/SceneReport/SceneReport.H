@@ -57,7 +57,7 @@ Usage
     \endverbatim
     Its caller:
     \verbatim
-    SceneReport<CloudType> scene(cloud, law, coeffs);
+    SceneReport<CloudType> scene(cloud, law, coeffs, maxCollisions);
     scene.begin(nParcels, deltaT);               // each step, before its collisions
     scene.step(counts, nParcels, deltaT, file);  // after them
     scene.write(file, atEnd);                    // at a write, and at the end
@@ -133,7 +133,8 @@ private:
         //- onInvalidScene
         const invalidSceneAction onInvalid_;
 
-        //- maxCollisionsPerStep, the cap the collapse's message names
+        //- The cap on a particle's collisions in a step, which the
+        //  collapse's message names
         const label maxCollisions_;
 
         //- The scene at the first step with particles
@@ -205,13 +206,15 @@ public:
 
     // Constructors
 
-        //- Construct for a cloud, its collision law and the law's
-        //  coefficients (cohesiveHardSphereCoeffs: onInvalidScene)
+        //- Construct for a cloud, its collision law, the law's
+        //  coefficients (cohesiveHardSphereCoeffs: onInvalidScene) and the
+        //  cap on a particle's collisions in a step
         SceneReport
         (
             const CloudType& cloud,
             const cohesiveHardSphereLaw& law,
-            const dictionary& coeffs
+            const dictionary& coeffs,
+            const label maxCollisions
         );
 
 
